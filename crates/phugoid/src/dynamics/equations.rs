@@ -87,7 +87,7 @@ pub fn evaluate<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized>(
     let t_bo = t_be * location.t_oe.transpose();
 
     // The air: airspeed from the wind at this height, the atmosphere, air data.
-    let altitude_m = location.geodetic.altitude_m;
+    let altitude_m = location.altitude_m;
     let atmosphere =
         us1976(altitude_m).map_err(|source| DynamicsError::Atmosphere { time_s, source })?;
     let wind_b = t_bo * wind.velocity_o_m_s(altitude_m);

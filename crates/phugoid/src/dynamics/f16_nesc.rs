@@ -573,7 +573,8 @@ impl<'a, C: Fn(f64) -> AutopilotCommands> AutopilotFlight<'a, C> {
                 let (_, e) =
                     evaluate(self.planet, &*self.vehicle.borrow(), &WindProfile::Still, t, &state)?;
                 samples.push(super::output::Sample::new(self.planet, t, &state, &e));
-                Ok(())
+                // The autopilot's sample-and-hold: the next step evaluates its own k1.
+                Ok(None)
             },
         )?;
         Ok(samples)

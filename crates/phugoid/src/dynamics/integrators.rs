@@ -50,12 +50,23 @@ pub fn rk4_step<const N: usize, S: OdeSystem<N> + ?Sized>(
     x: &[f64; N],
     step_s: f64,
 ) -> Result<[f64; N], DynamicsError> {
-    let h = step_s;
     let k1 = system.rate(time_s, x)?;
-    let k2 = system.rate(time_s + 0.5 * h, &axpy(x, &[(0.5 * h, &k1)]))?;
+    rk4_step_from(system, time_s, x, &k1, step_s)
+}
+
+/// As [`rk4_step`], given k1 = f(t, x) already evaluated.
+fn rk4_step_from<const N: usize, S: OdeSystem<N> + ?Sized>(
+    system: &S,
+    time_s: f64,
+    x: &[f64; N],
+    k1: &[f64; N],
+    step_s: f64,
+) -> Result<[f64; N], DynamicsError> {
+    let h = step_s;
+    let k2 = system.rate(time_s + 0.5 * h, &axpy(x, &[(0.5 * h, k1)]))?;
     let k3 = system.rate(time_s + 0.5 * h, &axpy(x, &[(0.5 * h, &k2)]))?;
     let k4 = system.rate(time_s + h, &axpy(x, &[(h, &k3)]))?;
-    let mut out = axpy(x, &[(h / 6.0, &k1), (h / 3.0, &k2), (h / 3.0, &k3), (h / 6.0, &k4)]);
+    let mut out = axpy(x, &[(h / 6.0, k1), (h / 3.0, &k2), (h / 3.0, &k3), (h / 6.0, &k4)]);
     system.project(&mut out);
     Ok(out)
 }
@@ -63,6 +74,11 @@ pub fn rk4_step<const N: usize, S: OdeSystem<N> + ?Sized>(
 /// Integrates `steps` RK4 steps of `step_s` from (t0, x0), calling `output(t, x)` at t0 and
 /// after every `steps_per_output` steps (and after the last step if it is not one of those).
 /// The time of step n is t0 + n·h (not a running sum). Returns the final state.
+///
+/// `output` may return the rate f(t, x) at the state it was given, if it evaluated the system
+/// there anyway (the simulator does, for the sample's forces and air data): the next step then
+/// starts from it as its k1 instead of evaluating f again, which is the same number. Return
+/// `None` otherwise.
 ///
 /// # Errors
 /// The first error of the system or of `output`.
@@ -73,16 +89,19 @@ pub fn rk4<const N: usize, S: OdeSystem<N> + ?Sized>(
     step_s: f64,
     steps: u64,
     steps_per_output: u64,
-    mut output: impl FnMut(f64, &[f64; N]) -> Result<(), DynamicsError>,
+    mut output: impl FnMut(f64, &[f64; N]) -> Result<Option<[f64; N]>, DynamicsError>,
 ) -> Result<[f64; N], DynamicsError> {
     let mut x = x0;
-    output(t0_s, &x)?;
+    let mut k1 = output(t0_s, &x)?;
     for n in 0..steps {
         let t = t0_s + n as f64 * step_s;
-        x = rk4_step(system, t, &x, step_s)?;
+        x = match k1.take() {
+            Some(k1) => rk4_step_from(system, t, &x, &k1, step_s)?,
+            None => rk4_step(system, t, &x, step_s)?,
+        };
         let done = n + 1;
         if done % steps_per_output.max(1) == 0 || done == steps {
-            output(t0_s + done as f64 * step_s, &x)?;
+            k1 = output(t0_s + done as f64 * step_s, &x)?;
         }
     }
     Ok(x)

@@ -70,7 +70,7 @@ impl Sample {
         let velocity_e = t_eb * state.velocity_b_m_s;
         let velocity_o_m_s = evaluation.t_bo.transpose() * state.velocity_b_m_s;
         let inertial = planet.inertial(state.position_m, velocity_e, time_s);
-        let geodetic = evaluation.location.geodetic;
+        let geodetic = evaluation.location.geodetic();
         Sample {
             time_s,
             position_i_m: inertial.map(|(r, _)| r),

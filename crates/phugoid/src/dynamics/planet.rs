@@ -137,13 +137,33 @@ impl EarthKind {
     }
 }
 
-/// Where the vehicle is: its geodetic coordinates and the local north-east-down axes FO.
+/// Where the vehicle is: its height and the local north-east-down axes FO, and so its
+/// geodetic coordinates ([`Location::geodetic`], computed when asked for: the equations of
+/// motion need only the height and the axes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Location<E: Frame> {
-    /// Geodetic latitude λ, longitude τ (rad) and height h above the surface (m).
-    pub geodetic: Geodetic,
+    /// Height h above the surface, m.
+    pub altitude_m: f64,
     /// T_OE: from the Earth frame `E` to the local NED axes FO at the vehicle.
     pub t_oe: Rotation<FO, E>,
+    /// Latitude and longitude (rad) where they are labels, not read off T_OE (the flat
+    /// Earth); `None` where E is FC and T_OE = T_OC(λ, τ).
+    labels_rad: Option<(f64, f64)>,
+}
+
+impl<E: Frame> Location<E> {
+    /// Geodetic latitude λ, longitude τ (rad) and height h above the surface (m).
+    pub fn geodetic(&self) -> Geodetic {
+        match self.labels_rad {
+            Some((latitude_rad, longitude_rad)) => {
+                Geodetic { latitude_rad, longitude_rad, altitude_m: self.altitude_m }
+            }
+            None => Geodetic::from_local_axes(
+                Rotation::from_matrix_unchecked(self.t_oe.matrix()),
+                self.altitude_m,
+            ),
+        }
+    }
 }
 
 /// One Earth model, as the equations of motion see it.
@@ -243,8 +263,8 @@ impl Planet for CentredEarth {
     }
 
     fn locate(&self, r: Position<FC>) -> Result<Location<FC>, DynamicsError> {
-        let geodetic = self.ellipsoid.ecef_to_geodetic(r)?;
-        Ok(Location { geodetic, t_oe: geodetic.t_oc() })
+        let (altitude_m, t_oe) = self.ellipsoid.height_and_local_axes(r)?;
+        Ok(Location { altitude_m, t_oe, labels_rad: None })
     }
 
     fn position(&self, g: Geodetic) -> Result<Position<FC>, DynamicsError> {
@@ -312,14 +332,16 @@ impl Planet for FlatEarth {
 
     fn locate(&self, r: Position<FE>) -> Result<Location<FE>, DynamicsError> {
         let radius = self.labelling_radius_m;
-        let geodetic = Geodetic {
-            latitude_rad: self.origin.latitude_rad + r.x() / radius,
-            longitude_rad: self.origin.longitude_rad
-                + r.y() / (radius * self.origin.latitude_rad.cos()),
-            altitude_m: self.origin.altitude_m - r.z(),
-        };
+        let labels_rad = Some((
+            self.origin.latitude_rad + r.x() / radius,
+            self.origin.longitude_rad + r.y() / (radius * self.origin.latitude_rad.cos()),
+        ));
         // Over a flat Earth the local vertical is everywhere Z_E: FO is parallel to FE.
-        Ok(Location { geodetic, t_oe: Rotation::from_matrix_unchecked(Matrix3::identity()) })
+        Ok(Location {
+            altitude_m: self.origin.altitude_m - r.z(),
+            t_oe: Rotation::from_matrix_unchecked(Matrix3::identity()),
+            labels_rad,
+        })
     }
 
     fn position(&self, g: Geodetic) -> Result<Position<FE>, DynamicsError> {

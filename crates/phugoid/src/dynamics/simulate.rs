@@ -73,10 +73,16 @@ impl<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized> OdeSystem<STATE_DIMENSION
 }
 
 impl<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized> Flight<'_, P, V, W> {
-    fn sample(&self, time_s: f64, x: &[f64; STATE_DIMENSION]) -> Result<Sample, DynamicsError> {
+    /// The sample at (t, x), with the rate f(t, x) computed on the way (as [`OdeSystem::rate`]
+    /// gives it, for RK4 to start its next step from).
+    fn sample(
+        &self,
+        time_s: f64,
+        x: &[f64; STATE_DIMENSION],
+    ) -> Result<(Sample, [f64; STATE_DIMENSION]), DynamicsError> {
         let state = State::<P::Frame>::from_array(x)?;
-        let (_, evaluation) = evaluate(self.planet, self.vehicle, self.wind, time_s, &state)?;
-        Ok(Sample::new(self.planet, time_s, &state, &evaluation))
+        let (rate, evaluation) = evaluate(self.planet, self.vehicle, self.wind, time_s, &state)?;
+        Ok((Sample::new(self.planet, time_s, &state, &evaluation), rate.to_array()))
     }
 }
 
@@ -85,7 +91,9 @@ impl<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized> Flight<'_, P, V, W> {
 pub struct RunStatistics {
     /// Integration steps taken (accepted steps for the adaptive method).
     pub steps: u64,
-    /// Evaluations of the equations of motion (excluding those for the outputs).
+    /// Evaluations of the equations of motion beyond those made for the outputs (RK4 starts the
+    /// step after each output from that output's evaluation, so 4 per step less one per output
+    /// but the last).
     pub rate_evaluations: u64,
     /// Steps rejected by the adaptive method (0 for RK4).
     pub rejected_steps: u64,
@@ -147,9 +155,10 @@ pub fn simulate_observed<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized>(
     let flight = Flight { planet, vehicle, wind };
     let mut samples = Vec::new();
     let mut record = |t: f64, x: &[f64; STATE_DIMENSION]| {
-        samples.push(flight.sample(t, x)?);
+        let (sample, rate) = flight.sample(t, x)?;
+        samples.push(sample);
         progress(t);
-        Ok(())
+        Ok(rate)
     };
     let x0 = initial.to_array();
     let statistics = match run.integrator {
@@ -157,8 +166,10 @@ pub fn simulate_observed<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized>(
             positive("RK4 step", step_s)?;
             let steps = whole_steps("duration", run.duration_s, step_s)?;
             let per_output = whole_steps("output interval", run.output_interval_s, step_s)?;
-            rk4(&flight, 0.0, x0, step_s, steps, per_output, &mut record)?;
-            RunStatistics { steps, rate_evaluations: 4 * steps, rejected_steps: 0 }
+            rk4(&flight, 0.0, x0, step_s, steps, per_output, |t, x| record(t, x).map(Some))?;
+            // Every output but the last hands its evaluation to the next step as k1.
+            let reused = samples.len() as u64 - 1;
+            RunStatistics { steps, rate_evaluations: 4 * steps - reused, rejected_steps: 0 }
         }
         Integrator::DormandPrince45(settings) => {
             let (_, AdaptiveStatistics { accepted_steps, rejected_steps, rate_evaluations }) =
@@ -169,7 +180,7 @@ pub fn simulate_observed<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized>(
                     run.duration_s,
                     run.output_interval_s,
                     &settings,
-                    &mut record,
+                    &mut |t: f64, x: &[f64; STATE_DIMENSION]| record(t, x).map(|_| ()),
                 )?;
             RunStatistics { steps: accepted_steps, rate_evaluations, rejected_steps }
         }

@@ -144,6 +144,26 @@ impl Geodetic {
         transforms::t_oc(self.latitude_rad, self.longitude_rad)
     }
 
+    /// The point at height `altitude_m` (m) whose local NED axes are T_OC: the inverse of
+    /// [`Self::t_oc`], λ = atan2(−T_OC[D, Z], T_OC[N, Z]) and τ = atan2(−T_OC[E, X],
+    /// T_OC[E, Y]) (rad; τ in [−π, π], 0 where east is undefined, on the axis).
+    ///
+    /// ```
+    /// use phugoid::earth::Geodetic;
+    /// let g = Geodetic { latitude_rad: -0.4, longitude_rad: 2.9, altitude_m: 100.0 };
+    /// let back = Geodetic::from_local_axes(g.t_oc(), g.altitude_m);
+    /// assert!((back.latitude_rad - g.latitude_rad).abs() < 1e-15);
+    /// assert!((back.longitude_rad - g.longitude_rad).abs() < 1e-15);
+    /// ```
+    pub fn from_local_axes(t_oc: Rotation<FO, FC>, altitude_m: f64) -> Self {
+        let m = t_oc.matrix();
+        Geodetic {
+            latitude_rad: (-m[(2, 2)]).atan2(m[(0, 2)]),
+            longitude_rad: (-m[(1, 0)]).atan2(m[(1, 1)]),
+            altitude_m,
+        }
+    }
+
     fn check(&self) -> Result<(), EarthError> {
         for (what, value) in [
             ("latitude", self.latitude_rad),
@@ -218,6 +238,33 @@ impl Ellipsoid {
     /// assert!((back.altitude_m - g.altitude_m).abs() < 1e-7);
     /// ```
     pub fn ecef_to_geodetic(&self, r_c: Position<FC>) -> Result<Geodetic, EarthError> {
+        let (altitude_m, t_oc) = self.height_and_local_axes(r_c)?;
+        Ok(Geodetic::from_local_axes(t_oc, altitude_m))
+    }
+
+    /// The height h above the ellipsoid (m) of an ECEF position r_C (m) and T_OC, the local
+    /// north-east-down axes FO there: what the equations of motion need at every evaluation,
+    /// without a trigonometric function ([`Geodetic::from_local_axes`] gives the angles λ and
+    /// τ from T_OC when they are wanted; [`Self::ecef_to_geodetic`] does both).
+    ///
+    /// Method: Bowring's iteration through the parametric (reduced) latitude β, tan β =
+    /// (1 − f) tan λ, carried as (sin β, cos β) and (sin λ, cos λ) pairs normalised by a
+    /// square root instead of angles:
+    /// tan λ = (z + e′² b sin³β) / (p − e² a cos³β), p = √(x² + y²), started from
+    /// tan β = a z / (b p) and iterated twice (B. R. Bowring, "Transformation from spatial to
+    /// geographical coordinates", *Survey Review* 23 (1976)). On WGS-84 one iteration leaves
+    /// at most 1.5e-11 rad of latitude error at h = ±100 km (8e-9 rad at 10 000 km); the
+    /// second leaves rounding (2.2e-16 rad) from −100 km to 10 000 km, all latitudes, against
+    /// [`Self::geodetic_to_ecef`]: `tests/properties/frames.rs` checks that round trip. Then
+    /// h = p cos λ + z sin λ − a √(1 − e² sin²λ); sin τ = y/p and cos τ = x/p (τ = 0 on the
+    /// axis, p = 0).
+    ///
+    /// # Errors
+    /// As [`Self::ecef_to_geodetic`].
+    pub fn height_and_local_axes(
+        &self,
+        r_c: Position<FC>,
+    ) -> Result<(f64, Rotation<FO, FC>), EarthError> {
         let (x, y, z) = (r_c.x(), r_c.y(), r_c.z());
         for (what, value) in [("x_C", x), ("y_C", y), ("z_C", z)] {
             if !value.is_finite() {
@@ -232,20 +279,26 @@ impl Ellipsoid {
         let b = self.semi_minor_axis_m();
         let e2 = self.eccentricity_squared();
         let ep2 = e2 / (1.0 - e2);
-        let p = x.hypot(y);
-        // Bowring's first approximation through the parametric latitude.
-        let (su, cu) = (z * a).atan2(p * b).sin_cos();
-        let mut lat = (z + ep2 * b * su * su * su).atan2(p - e2 * a * cu * cu * cu);
-        // Fixed-point refinement: tan λ = z / (p (1 − e² N/(N + h))).
-        for _ in 0..2 {
-            let (sl, cl) = lat.sin_cos();
-            let n = a / (1.0 - e2 * sl * sl).sqrt();
-            let h = p * cl + z * sl - a * a / n;
-            lat = z.atan2(p * (1.0 - e2 * n / (n + h)));
-        }
-        let (sl, cl) = lat.sin_cos();
+        let p = (x * x + y * y).sqrt();
+        let unit = |s: f64, c: f64| {
+            let r = 1.0 / (s * s + c * c).sqrt();
+            (s * r, c * r)
+        };
+        // Bowring's λ from β, as a direction (tan λ), not yet unit.
+        let toward_latitude = |(sb, cb): (f64, f64)| {
+            (z + ep2 * b * sb * sb * sb, p - e2 * a * cb * cb * cb)
+        };
+        let (tl_s, tl_c) = toward_latitude(unit(z * a, p * b));
+        let (sl, cl) = {
+            let (s, c) = toward_latitude(unit(b * tl_s, a * tl_c));
+            unit(s, c)
+        };
         let altitude_m = p * cl + z * sl - a * (1.0 - e2 * sl * sl).sqrt();
-        Ok(Geodetic { latitude_rad: lat, longitude_rad: y.atan2(x), altitude_m })
+        if !(sl.is_finite() && cl.is_finite() && altitude_m.is_finite()) {
+            return Err(EarthError::NotFinite { what: "geodetic altitude", value: altitude_m });
+        }
+        let (st, ct) = if p > 0.0 { (y / p, x / p) } else { (0.0, 1.0) };
+        Ok((altitude_m, transforms::t_oc_from_sin_cos(sl, cl, st, ct)))
     }
 
     /// Geocentric latitude φ_c = atan2(z_C, √(x_C² + y_C²)) of a geodetic point, rad. On the

@@ -86,6 +86,37 @@ pub fn t_oc(latitude_rad: f64, longitude_rad: f64) -> Rotation<FO, FC> {
     t_y::<FO, FO>(-latitude_rad - FRAC_PI_2) * t_z::<FO, FC>(longitude_rad)
 }
 
+/// T_OC as [`t_oc`], from sin λ, cos λ, sin τ, cos τ (for a caller that has them without the
+/// angles, such as the ECEF to geodetic conversion): the rows are north
+/// (−sin λ cos τ, −sin λ sin τ, cos λ), east (−sin τ, cos τ, 0) and down
+/// (−cos λ cos τ, −cos λ sin τ, −sin λ) in FC. The pairs must be unit (sin² + cos² = 1).
+///
+/// ```
+/// use phugoid::frames::transforms::{t_oc, t_oc_from_sin_cos};
+/// let (lat, lon) = (0.7_f64, -2.1_f64);
+/// let m = t_oc_from_sin_cos(lat.sin(), lat.cos(), lon.sin(), lon.cos()).matrix();
+/// assert!((m - t_oc(lat, lon).matrix()).abs().max() < 1e-15);
+/// ```
+pub fn t_oc_from_sin_cos(
+    sin_latitude: f64,
+    cos_latitude: f64,
+    sin_longitude: f64,
+    cos_longitude: f64,
+) -> Rotation<FO, FC> {
+    let (sl, cl, st, ct) = (sin_latitude, cos_latitude, sin_longitude, cos_longitude);
+    Rotation::from_matrix_unchecked(Matrix3::new(
+        -sl * ct,
+        -sl * st,
+        cl,
+        -st,
+        ct,
+        0.0,
+        -cl * ct,
+        -cl * st,
+        -sl,
+    ))
+}
+
 /// T_OI: FI → FO at latitude λ, longitude τ (rad, Earth-fixed), ω_E t after FI and FC
 /// coincided: T_OC(λ, τ) T_CI(t).
 pub fn t_oi(

@@ -117,7 +117,7 @@ fn quaternion_norm_holds_over_a_million_steps() {
     rk4(&system, 0.0, x0, 0.001, 1_000_000, 1000, |_, x| {
         let n = x[6..10].iter().map(|q| q * q).sum::<f64>().sqrt();
         worst = worst.max((n - 1.0).abs());
-        Ok(())
+        Ok(None)
     })
     .unwrap();
     assert!(worst < 1e-12, "quaternion norm drifted by {worst:e}");

@@ -217,21 +217,28 @@ proptest! {
         }
     }
 
-    /// Geodetic → ECEF → geodetic → ECEF reproduces the position to 1e-6 m anywhere from
-    /// −10 km to 100 km, poles included.
+    /// Geodetic → ECEF → geodetic → ECEF reproduces the position to 1e-6 m and the latitude
+    /// to 1e-13 rad anywhere from −100 km to 10 000 km, poles included; the local NED axes
+    /// that come with the inverse (built from sines and cosines, no angles) are T_OC(λ, τ) of
+    /// the angles it returns.
     #[test]
     fn frames_geodetic_round_trip(
         lat in prop_oneof![Just(FRAC_PI_2), Just(-FRAC_PI_2), Just(0.0), -FRAC_PI_2..FRAC_PI_2],
-        lon in -PI..PI, h in prop_oneof![Just(100_000.0), Just(0.0), -10_000.0..100_000.0f64],
+        lon in -PI..PI,
+        h in prop_oneof![Just(100_000.0), Just(0.0), -100_000.0..100_000.0f64, 0.0..1.0e7f64],
     ) {
         let g = Geodetic { latitude_rad: lat, longitude_rad: lon, altitude_m: h };
         let r = WGS84_ELLIPSOID.geodetic_to_ecef(g).unwrap();
+        let (height, t_oc) = WGS84_ELLIPSOID.height_and_local_axes(r).unwrap();
         let back = WGS84_ELLIPSOID.ecef_to_geodetic(r).unwrap();
+        prop_assert_eq!(height, back.altitude_m);
         let r2 = WGS84_ELLIPSOID.geodetic_to_ecef(back).unwrap();
         let err = (r2 - r).norm();
         prop_assert!(err < GEODETIC_ROUND_TRIP_M, "at {g:?}: position error {err:e} m");
         prop_assert!((back.altitude_m - h).abs() < GEODETIC_ROUND_TRIP_M, "h want {h} m, got {} m", back.altitude_m);
-        prop_assert!((back.latitude_rad - lat).abs() * 6.4e6 < GEODETIC_ROUND_TRIP_M, "latitude want {lat}, got {}", back.latitude_rad);
+        prop_assert!((back.latitude_rad - lat).abs() < 1e-13, "latitude want {lat}, got {}", back.latitude_rad);
+        let axes = (t_oc.matrix() - transforms::t_oc(back.latitude_rad, back.longitude_rad).matrix()).abs().max();
+        prop_assert!(axes < 1e-15, "T_OC differs by {axes:e}");
     }
 
     /// Transport theorem: a point fixed in FC has inertial velocity Ω_CI × r; compare with a
