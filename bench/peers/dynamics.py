@@ -29,9 +29,13 @@ schedstat over blocks of runs of about 0.2 s; JSBSim: time.thread_time()) is mea
 and us/step, simulated s per CPU s and the ratios use the best CPU time; the best and median
 wall times (ms per run) are printed beside it:
 - phugoid: `Setup::simulate_with_statistics` on the vehicle the scenario file builds (the DAVE-ML
-  models, as `phugoid simulate` flies them): every RK4 step (four evaluations of the equations)
-  and every output sample at 0.1 s (position, geodetic coordinates, Euler angles, atmosphere,
-  air data) into a new vector. CSV writing not included.
+  models, as `phugoid simulate` flies them): fixed-step RK4 over a ladder of steps from 1 s to
+  0.005 s (four evaluations of the equations per step, the first taken from the previous
+  output's evaluation when there was one), with an output sample (position, geodetic
+  coordinates, Euler angles, atmosphere, air data) every 0.1 s, or every step for steps longer
+  than 0.1 s; and the adaptive Dormand-Prince 5(4) at rtol = atol from 1e-4 to 1e-10 with its
+  dense output every 1 s (its largest step). Samples go into a new vector; CSV writing is not
+  included.
 - JSBSim: `FGFDMExec.run()` once per step from Python after `run_ic()` (one evaluation of its
   models per step: JSBSim integrates with multistep Adams-Bashforth and rectangular-Euler
   schemes); no property is read inside the loop and no output file is written, which favours
@@ -42,11 +46,10 @@ for the spread of the reference itself) over altitude and the NED velocity (case
 Euler angles and the body rates (case 2).
 
 Ratios: JSBSim time / phugoid time (CPU) for the same simulated time (> 1: phugoid faster),
-(a) at the scenario's step for both (phugoid is the more accurate there), (b) phugoid at its
-largest step of the ladder whose error is no larger than JSBSim's at the scenario step (equal or
+(a) at the scenario's step for both (phugoid is the more accurate there), (b) phugoid's
+cheapest row whose error is no larger than JSBSim's default at the scenario step (equal or
 better accuracy, as issue 10 asks), (d) every JSBSim row against phugoid's cheapest row that is
-at least as accurate. phugoid's step cannot exceed the 0.1 s output interval, which caps (b)
-and (d) for case 6, whose error is the reference's own floor at every phugoid step.
+at least as accurate; the summary gives the smallest (d), JSBSim's best showing.
 """
 import json
 import math
@@ -200,12 +203,22 @@ def phugoid_example():
     return ROOT / "target" / "release" / "examples" / "simulate_timing"
 
 
-def scenario_with_step(case_dir, dt, tmp):
-    """The case's scenario file with another RK4 step and absolute DAVE-ML paths."""
+def scenario_with_step(case_dir, dt, tmp, tolerance=None):
+    """The case's scenario file with another RK4 step (output every 0.1 s, or every step when
+    the step is longer), or with the adaptive Dormand-Prince 5(4) at rtol = atol = tolerance
+    (output every 1 s, which is also its largest step), and absolute DAVE-ML paths."""
     text = (NESC / case_dir / "scenario.toml").read_text()
     text = re.sub(r'"\.\./All_models/', '"%s/' % (NESC / "All_models"), text)
-    text = re.sub(r"(?m)^dt_s = .*$", f"dt_s = {dt!r}", text)
-    path = tmp / f"{case_dir}-{dt}.toml"
+    if tolerance is None:
+        text = re.sub(r"(?m)^dt_s = .*$", f"dt_s = {dt!r}", text)
+        text = re.sub(r"(?m)^output_interval_s = .*$", f"output_interval_s = {max(dt, 0.1)!r}", text)
+        path = tmp / f"{case_dir}-{dt}.toml"
+    else:
+        text = re.sub(r"(?m)^dt_s = .*$", "dt_s = 1.0", text)
+        text = re.sub(r'(?m)^integrator = .*$',
+                      f'integrator = "dopri45"\nrtol = {tolerance!r}\natol = {tolerance!r}', text)
+        text = re.sub(r"(?m)^output_interval_s = .*$", "output_interval_s = 1.0", text)
+        path = tmp / f"{case_dir}-dp45-{tolerance}.toml"
     path.write_text(text)
     return path
 
@@ -246,7 +259,8 @@ CASES = [
       "bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
       "bodyAngularRateWrtEi_deg_s_Yaw"], "deg or deg/s"),
 ]
-PHUGOID_STEPS = [0.1, 0.05, 0.025, 0.02, 0.01, 0.005]
+PHUGOID_STEPS = [1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.025, 0.02, 0.01, 0.005]
+PHUGOID_TOLERANCES = [1e-4, 1e-6, 1e-8, 1e-10]
 JSBSIM_STEPS = [0.01, 0.005, 0.0025, 0.001]
 JSBSIM_AB4 = {"rate/rotational": 5, "rate/translational": 5,
               "position/rotational": 5, "position/translational": 5}
@@ -310,6 +324,10 @@ def main():
         for r, dt in zip(run_phugoid(exe, scen, passes), PHUGOID_STEPS):
             rows.append(("phugoid RK4", dt, r["steps"], r["best_s"], r["median_s"], r["cpu_best_s"],
                          error(r["final"], ref4, channels)))
+        scen = [scenario_with_step(case_dir, None, tmp, tol) for tol in PHUGOID_TOLERANCES]
+        for r, tol in zip(run_phugoid(exe, scen, passes), PHUGOID_TOLERANCES):
+            rows.append((f"phugoid DP45 tol {tol:.0e}", DURATION_S / r["steps"], r["steps"], r["best_s"],
+                         r["median_s"], r["cpu_best_s"], error(r["final"], ref4, channels)))
         for label, integ in (("JSBSim default integrators", None), ("JSBSim AB4 everywhere", JSBSIM_AB4)):
             for dt in JSBSIM_STEPS:
                 steps, wall, med, cpu, final = run_jsbsim(jsbsim, root, model, rates, dt, integ, passes)
@@ -322,15 +340,15 @@ def main():
         rows = [(label, dt, steps, cpu, err) for label, dt, steps, wall, med, cpu, err in rows]
         ph = next(r for r in rows if r[0] == "phugoid RK4" and r[1] == step)
         js = next(r for r in rows if r[0] == "JSBSim default integrators" and r[1] == step)
-        equal = [r for r in rows if r[0] == "phugoid RK4" and r[4] <= js[4]]
-        ph_equal = max(equal, key=lambda r: r[1])
+        equal = [r for r in rows if r[0].startswith("phugoid") and r[4] <= js[4]]
+        ph_equal = min(equal, key=lambda r: r[3])
         best_js = [r for r in rows if r[0].startswith("JSBSim") and r[4] <= ph[4]]
         ratio_a = js[3] / ph[3]
         ratio_b = js[3] / ph_equal[3]
         print(f"   (a) same step {step} s: JSBSim default / phugoid CPU time = {ratio_a:.1f}x "
               f"(per step {js[3] / js[2] / (ph[3] / ph[2]):.1f}x; phugoid error {ph[4]:.1e} vs JSBSim {js[4]:.1e})")
-        print(f"   (b) equal or better accuracy: JSBSim default at {step} s (error {js[4]:.1e}) / phugoid at "
-              f"{ph_equal[1]} s (error {ph_equal[4]:.1e}) = {ratio_b:.1f}x   (goal >= 30x)")
+        print(f"   (b) equal or better accuracy: JSBSim default at {step} s (error {js[4]:.1e}) / {ph_equal[0]} at "
+              f"{ph_equal[1]:.4g} s (error {ph_equal[4]:.1e}) = {ratio_b:.1f}x   (goal >= 30x)")
         if best_js:
             b = min(best_js, key=lambda r: r[3])
             print(f"   (c) JSBSim's fastest row at phugoid's accuracy at {step} s: {b[0]} {b[1]} s "
@@ -341,11 +359,11 @@ def main():
         ratios = []
         for r in rows:
             if r[0].startswith("JSBSim"):
-                ok = [p for p in rows if p[0] == "phugoid RK4" and p[4] <= r[4]]
+                ok = [p for p in rows if p[0].startswith("phugoid") and p[4] <= r[4]]
                 if ok:
                     p = min(ok, key=lambda p: p[3])
                     ratios.append(r[3] / p[3])
-                    print(f"   (d) {r[0]} {r[1]} s (error {r[4]:.1e}) / phugoid {p[1]} s "
+                    print(f"   (d) {r[0]} {r[1]} s (error {r[4]:.1e}) / {p[0]} {p[1]:.4g} s "
                           f"(error {p[4]:.1e}) = {r[3] / p[3]:.1f}x")
         summary.append((name, ratio_a, ratio_b, min(ratios), max(ratios)))
 
