@@ -261,7 +261,7 @@ CASES = [
 ]
 PHUGOID_STEPS = [1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.025, 0.02, 0.01, 0.005]
 PHUGOID_TOLERANCES = [1e-4, 1e-6, 1e-8, 1e-10]
-JSBSIM_STEPS = [0.01, 0.005, 0.0025, 0.001]
+JSBSIM_STEPS = [0.1, 0.05, 0.02, 0.01, 0.005, 0.0025, 0.001]
 JSBSIM_AB4 = {"rate/rotational": 5, "rate/translational": 5,
               "position/rotational": 5, "position/translational": 5}
 

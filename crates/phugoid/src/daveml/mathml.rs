@@ -154,21 +154,36 @@ pub enum Expression {
 }
 
 /// Index of a node in a [`Program`].
-type NodeId = u32;
+pub(crate) type NodeId = u32;
 /// Sentinel for "no otherwise".
-const NONE: NodeId = u32::MAX;
+pub(crate) const NONE: NodeId = u32::MAX;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Node {
+pub(crate) enum Node {
     Constant(f64),
     Slot(u32),
     /// One of the operators of [`unary`] on one argument, stored inline.
-    Unary { operator: Operator, a: NodeId },
+    Unary {
+        operator: Operator,
+        a: NodeId,
+    },
     /// One of the operators of [`binary`] on two arguments, stored inline.
-    Binary { operator: Operator, a: NodeId, b: NodeId },
+    Binary {
+        operator: Operator,
+        a: NodeId,
+        b: NodeId,
+    },
     /// Any operator on its arguments `children[start..start + len]`.
-    Apply { operator: Operator, start: u32, len: u32 },
-    Piecewise { start: u32, pieces: u32, otherwise: NodeId },
+    Apply {
+        operator: Operator,
+        start: u32,
+        len: u32,
+    },
+    Piecewise {
+        start: u32,
+        pieces: u32,
+        otherwise: NodeId,
+    },
 }
 
 /// The one-argument operators evaluated without the general argument list (each exactly as
@@ -231,7 +246,7 @@ fn binary(operator: Operator, a: f64, b: f64) -> f64 {
 
 /// `power`: an integer exponent up to 64 by repeated multiplication, else `powf`.
 #[inline]
-fn power(base: f64, exponent: f64) -> f64 {
+pub(crate) fn power(base: f64, exponent: f64) -> f64 {
     if exponent == exponent.trunc() && exponent.abs() <= 64.0 {
         base.powi(exponent as i32)
     } else {
@@ -302,6 +317,16 @@ impl Program {
             self.nodes[id as usize] = Node::Constant(value);
         }
         Ok(id)
+    }
+
+    /// Node `id`.
+    pub(crate) fn node(&self, id: NodeId) -> Node {
+        self.nodes[id as usize]
+    }
+
+    /// The child list `start..start + len` of an apply or piecewise node.
+    pub(crate) fn children(&self, start: u32, len: u32) -> &[NodeId] {
+        &self.children[start as usize..(start + len) as usize]
     }
 
     /// Whether node `id` reads no variable (its children, all of them, are constants).
@@ -414,7 +439,7 @@ impl Program {
 
 /// A condition's truth: non-zero and not NaN.
 #[inline]
-fn truth(x: f64) -> bool {
+pub(crate) fn truth(x: f64) -> bool {
     x.abs() > 0.0
 }
 

@@ -92,6 +92,7 @@ pub mod mathml;
 pub mod model;
 pub mod parse;
 pub mod table;
+mod tape;
 pub mod units;
 
 pub use check::{ShotResult, SignalCheck, run_check, run_checks};

@@ -6,6 +6,7 @@ use super::error::{DaveMlError, DaveMlErrorKind as Kind, Location};
 use super::mathml::Program;
 use super::parse::parse_document;
 use super::table::{Axis, GriddedTable};
+use super::tape::{Routine, Tape, TapeBuilder};
 use super::units::{SiConversion, Units};
 use std::collections::HashMap;
 
@@ -103,7 +104,11 @@ impl Variable {
 /// [`VarIndex`]. Made by [`Model::signals`]; [`Model::evaluate`] fills in the computed ones.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Signals {
+    /// The variables, then the registers of the model's compiled expressions (constants and
+    /// temporaries).
     values: Vec<f64>,
+    /// How many of `values` are variables.
+    variables: usize,
 }
 
 impl Signals {
@@ -127,9 +132,9 @@ impl Signals {
     pub fn set_si(&mut self, port: SiPort, value_si: f64) {
         self.set(port.index, port.conversion.from_si(value_si));
     }
-    /// All values, by index.
+    /// All variables' values, by index.
     pub fn as_slice(&self) -> &[f64] {
-        &self.values
+        &self.values[..self.variables]
     }
 }
 
@@ -145,7 +150,7 @@ pub struct SiPort {
 
 #[derive(Debug, Clone, PartialEq)]
 enum Compute {
-    Calculate(u32),
+    Calculate(Routine),
     Lookup(usize),
 }
 
@@ -190,7 +195,7 @@ pub struct Model {
     by_name: HashMap<String, Option<VarIndex>>,
     inputs: Vec<VarIndex>,
     outputs: Vec<VarIndex>,
-    program: Program,
+    tape: Tape,
     lookups: Vec<Lookup>,
     steps: Vec<Step>,
     input_limits: Vec<(u32, f64, f64)>,
@@ -292,6 +297,7 @@ impl Model {
         let mut program = Program::default();
         let mut lookups = Vec::new();
         let mut computed: Vec<Option<(Compute, Vec<u32>)>> = vec![None; doc.variables.len()];
+        let mut tape = TapeBuilder::new(doc.variables.len());
         for (i, v) in doc.variables.iter().enumerate() {
             let own = Some(v.var_id.as_str());
             match sources[i] {
@@ -305,7 +311,7 @@ impl Model {
                         })
                     };
                     let root = program.compile(expression, &mut slot, &mut reads)?;
-                    computed[i] = Some((Compute::Calculate(root), reads));
+                    computed[i] = Some((Compute::Calculate(tape.routine(&program, root)), reads));
                 }
                 Some(Source::Function(fi)) => {
                     let f = &doc.functions[fi];
@@ -316,6 +322,15 @@ impl Model {
                 }
             }
         }
+
+        let mut routines: Vec<&mut Routine> = computed
+            .iter_mut()
+            .filter_map(|c| match c {
+                Some((Compute::Calculate(r), _)) => Some(r),
+                _ => None,
+            })
+            .collect();
+        let tape = tape.finish(&mut routines);
 
         let order = evaluation_order(&computed).map_err(|cycle| {
             let names: Vec<&str> =
@@ -383,7 +398,7 @@ impl Model {
             by_name,
             inputs,
             outputs,
-            program,
+            tape,
             lookups,
             steps,
             input_limits,
@@ -528,7 +543,10 @@ impl Model {
     /// NaN, so that an input left unset shows in every value it reaches), all within their
     /// limits; computed variables NaN until [`Self::evaluate`].
     pub fn signals(&self) -> Signals {
-        Signals { values: self.initial.clone() }
+        let mut values = self.initial.clone();
+        values.resize(self.tape.registers(), f64::NAN);
+        self.tape.load_constants(&mut values);
+        Signals { values, variables: self.variables.len() }
     }
 
     /// Compute every calculated and tabulated variable from the inputs and constants in
@@ -540,13 +558,13 @@ impl Model {
     #[track_caller]
     pub fn evaluate(&self, signals: &mut Signals) {
         let s = &mut signals.values;
-        assert_eq!(s.len(), self.variables.len(), "signals of another model");
+        assert_eq!(s.len(), self.tape.registers(), "signals of another model");
         for &(slot, low, high) in &self.input_limits {
             s[slot as usize] = clamp(s[slot as usize], low, high);
         }
         for step in &self.steps {
             let value = match step.compute {
-                Compute::Calculate(root) => self.program.evaluate(root, s),
+                Compute::Calculate(routine) => self.tape.run(routine, s),
                 Compute::Lookup(k) => {
                     let l = &self.lookups[k];
                     l.table.lookup(|d| s[l.inputs[d] as usize])
