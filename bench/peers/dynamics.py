@@ -29,14 +29,15 @@ schedstat over blocks of runs of about 0.2 s; JSBSim: time.thread_time()) is mea
 and us/step, simulated s per CPU s and the ratios use the best CPU time; the best and median
 wall times (ms per run) are printed beside it:
 - phugoid: `Setup::simulate_with_statistics` on the vehicle the scenario file builds (the DAVE-ML
-  models, as `phugoid simulate` flies them): fixed-step RK4 over a ladder of steps from 1 s to
+  models, as `phugoid simulate` flies them): fixed-step RK4 over a ladder of steps from 3 s to
   0.005 s (four evaluations of the equations per step, the first taken from the previous
   output's evaluation when there was one), with an output sample (position, geodetic
   coordinates, Euler angles, atmosphere, air data) every 0.1 s, or every step for steps longer
-  than 0.1 s; and the adaptive Dormand-Prince 5(4) at rtol = atol from 1e-4 to 1e-10 with its
-  dense output every 1 s (its largest step). Samples go into a new vector; CSV writing is not
+  than 0.1 s; and the adaptive Dormand-Prince 5(4) at rtol = atol from 1e-2 to 1e-10 with its
+  dense output every 3 s (its largest step). Samples go into a new vector; CSV writing is not
   included.
-- JSBSim: `FGFDMExec.run()` once per step from Python after `run_ic()` (one evaluation of its
+- JSBSim: steps from 0.1 s to 0.001 s, its default integrators and Adams-Bashforth 4 for all
+  four; `FGFDMExec.run()` once per step from Python after `run_ic()` (one evaluation of its
   models per step: JSBSim integrates with multistep Adams-Bashforth and rectangular-Euler
   schemes); no property is read inside the loop and no output file is written, which favours
   JSBSim (phugoid builds its samples). The Python call overhead is measured and printed.
@@ -206,7 +207,7 @@ def phugoid_example():
 def scenario_with_step(case_dir, dt, tmp, tolerance=None):
     """The case's scenario file with another RK4 step (output every 0.1 s, or every step when
     the step is longer), or with the adaptive Dormand-Prince 5(4) at rtol = atol = tolerance
-    (output every 1 s, which is also its largest step), and absolute DAVE-ML paths."""
+    (output every 3 s, which is also its largest step), and absolute DAVE-ML paths."""
     text = (NESC / case_dir / "scenario.toml").read_text()
     text = re.sub(r'"\.\./All_models/', '"%s/' % (NESC / "All_models"), text)
     if tolerance is None:
@@ -214,10 +215,10 @@ def scenario_with_step(case_dir, dt, tmp, tolerance=None):
         text = re.sub(r"(?m)^output_interval_s = .*$", f"output_interval_s = {max(dt, 0.1)!r}", text)
         path = tmp / f"{case_dir}-{dt}.toml"
     else:
-        text = re.sub(r"(?m)^dt_s = .*$", "dt_s = 1.0", text)
+        text = re.sub(r"(?m)^dt_s = .*$", "dt_s = 3.0", text)
         text = re.sub(r'(?m)^integrator = .*$',
                       f'integrator = "dopri45"\nrtol = {tolerance!r}\natol = {tolerance!r}', text)
-        text = re.sub(r"(?m)^output_interval_s = .*$", "output_interval_s = 1.0", text)
+        text = re.sub(r"(?m)^output_interval_s = .*$", "output_interval_s = 3.0", text)
         path = tmp / f"{case_dir}-dp45-{tolerance}.toml"
     path.write_text(text)
     return path
@@ -259,8 +260,9 @@ CASES = [
       "bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
       "bodyAngularRateWrtEi_deg_s_Yaw"], "deg or deg/s"),
 ]
-PHUGOID_STEPS = [1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.025, 0.02, 0.01, 0.005]
-PHUGOID_TOLERANCES = [1e-4, 1e-6, 1e-8, 1e-10]
+PHUGOID_STEPS = [3.0, 2.0, 1.5, 1.0, 0.75, 0.6, 0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.1, 0.05, 0.025, 0.02,
+                 0.01, 0.005]
+PHUGOID_TOLERANCES = [1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10]
 JSBSIM_STEPS = [0.1, 0.05, 0.02, 0.01, 0.005, 0.0025, 0.001]
 JSBSIM_AB4 = {"rate/rotational": 5, "rate/translational": 5,
               "position/rotational": 5, "position/translational": 5}

@@ -66,7 +66,9 @@
 //! # Evaluation
 //!
 //! [`Model::parse`] reads the XML, resolves every reference, compiles each calculation into an
-//! arena and each table into strides, and orders the computed variables so that each follows
+//! expression arena (constant subexpressions folded) and from there onto one flat instruction
+//! list over registers (the `tape` module: no recursion when evaluated, the same bits as the
+//! tree), each table into strides, and orders the computed variables so that each follows
 //! everything it reads (a cycle is an error). [`Model::evaluate`] then runs that order over a
 //! flat `f64` vector: no allocation, no lookup by name. A variable is an input when marked so,
 //! or when nothing computes it and it has no `initialValue`; an input without an

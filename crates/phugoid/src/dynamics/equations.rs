@@ -120,12 +120,14 @@ pub fn evaluate<P: Planet, V: Vehicle + ?Sized, W: Wind + ?Sized>(
         // aerodynamic ones.
         let a = loads.apparent_mass;
         let system = nalgebra::Matrix3::identity() - a.force_per_acceleration_kg / mass.mass_kg();
-        let solved =
-            system.lu().solve(&velocity_rate_b.components()).ok_or(DynamicsError::BadSetting {
-                what: "apparent mass",
-                value: mass.mass_kg(),
-                hint: "1 - A_F/m must be invertible",
-            })?;
+        // nalgebra's closed-form 3×3 inverse: a quarter of the derivative model's evaluation
+        // went to an LU factorisation here.
+        let solved = system.try_inverse().map(|inverse| inverse * velocity_rate_b.components());
+        let solved = solved.ok_or(DynamicsError::BadSetting {
+            what: "apparent mass",
+            value: mass.mass_kg(),
+            hint: "1 - A_F/m must be invertible",
+        })?;
         velocity_rate_b = Vector::from_components(solved);
         loads.aerodynamic.force_b_n +=
             Vector::from_components(a.force_per_acceleration_kg * solved);
