@@ -11,7 +11,7 @@
 //! value parsers with the bare-number meaning of the commands. To take units in a new
 //! argument, use one of these, or `parse(text, &TIME, "s")` for a custom default.
 //!
-//! Altitudes: `m` and `ft` are geometric altitude Z; `FLnnn` is a flight level, the pressure
+//! Altitudes: `m`, `ft` and `km` are geometric altitude Z; `FLnnn` is a flight level, the pressure
 //! altitude nnn·100 ft, i.e. geopotential altitude H = nnn·100 ft in the US Standard
 //! Atmosphere 1976, converted to Z with H = r0 Z/(r0 + Z) (FL350: H = 10 668 m, Z = 10 686 m).
 //! The temperature offset of `--offset` keeps the standard pressure, so a flight level is the
@@ -75,10 +75,14 @@ pub const SPEED: Kind = Kind {
     signed: false,
 };
 
-/// Geometric altitudes: m, ft (and flight levels `FLnnn`, see the module doc).
+/// Geometric altitudes: m, ft, km (and flight levels `FLnnn`, see the module doc).
 pub const ALTITUDE: Kind = Kind {
     name: "altitude",
-    units: &[Unit { symbols: &["m"], si: 1.0 }, Unit { symbols: &["ft"], si: FT_M }],
+    units: &[
+        Unit { symbols: &["m"], si: 1.0 },
+        Unit { symbols: &["ft"], si: FT_M },
+        Unit { symbols: &["km"], si: 1000.0 },
+    ],
     signed: true,
 };
 
@@ -107,10 +111,14 @@ pub const FORCE: Kind = Kind {
     signed: true,
 };
 
-/// Lengths (not altitudes: no flight levels): m, ft.
+/// Lengths (not altitudes: no flight levels): m, ft, km.
 pub const LENGTH: Kind = Kind {
     name: "length",
-    units: &[Unit { symbols: &["m"], si: 1.0 }, Unit { symbols: &["ft"], si: FT_M }],
+    units: &[
+        Unit { symbols: &["m"], si: 1.0 },
+        Unit { symbols: &["ft"], si: FT_M },
+        Unit { symbols: &["km"], si: 1000.0 },
+    ],
     signed: true,
 };
 
@@ -332,7 +340,10 @@ mod tests {
         let e = parse("120knots", &SPEED, "m/s").unwrap_err();
         assert!(e.contains("'knots'") && e.contains("kt"), "{e}");
         assert!(parse("-5kt", &SPEED, "m/s").unwrap_err().contains("negative"));
-        assert!(parse("3km", &ALTITUDE, "m").unwrap_err().contains("FLnnn"));
+        assert!(parse("3mi", &ALTITUDE, "m").unwrap_err().contains("FLnnn"));
+        // 1 km = 1000 m by definition.
+        assert_eq!(parse("11km", &ALTITUDE, "ft").unwrap().si, 11_000.0);
+        assert_eq!(parse("-0.5 km", &LENGTH, "m").unwrap().si, -500.0);
         for bad in ["nan", "inf", "1e400", "kt", "", "1.2.3m/s"] {
             assert!(parse(bad, &SPEED, "m/s").is_err(), "{bad}");
         }

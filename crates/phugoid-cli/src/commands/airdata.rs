@@ -52,7 +52,7 @@ struct JsonReport<'a> {
 #[command(
     after_help = "Speeds take a unit suffix: m/s, kt (knots), km/h, ft/s or mph, e.g. 120kt \
 or 61.7m/s; a bare number is m/s. The header repeats the speed and altitude as understood.\n\
-Altitudes take m, ft or a flight level FLnnn (pressure altitude nnn*100 ft), e.g. 10000ft or \
+Altitudes take m, ft, km or a flight level FLnnn (pressure altitude nnn*100 ft), e.g. 10000ft or \
 FL350; a bare number is metres (geometric, -5000 to 86000 m).\n\
 CAS uses the compressible Pitot relations, subsonic and (above Mach 1) Rayleigh.\n\
 --units us prints the tables in ft/s, kt, mph, lbf/ft2, degR, slug/ft3; JSON stays SI.\n\n\
@@ -60,7 +60,7 @@ Example:\n  phugoid airdata --altitude 3048 --cas 120kt\n  phugoid airdata --alt
 phugoid airdata --altitude 30000ft --mach 0.8 --json"
 )]
 pub struct Args {
-    /// Geometric altitude Z: m, ft or FLnnn (a bare number is m), e.g. 10000ft.
+    /// Geometric altitude Z: m, ft, km or FLnnn (a bare number is m), e.g. 10000ft.
     #[arg(long, allow_hyphen_values = true, value_parser = units::altitude_arg, value_name = "ALTITUDE")]
     pub altitude: Value,
     /// True airspeed V: m/s, kt, km/h, ft/s or mph (a bare number is m/s), e.g. 250kt.

@@ -37,7 +37,7 @@ pub const SLUG_FT3_KG_M3: f64 = LBF_N / FT_M / (FT_M * FT_M * FT_M);
 /// Arguments of `phugoid atmosphere`.
 #[derive(clap::Args)]
 #[command(after_help = "Altitudes are geometric (above mean sea level), -5000 to 86000 m. Each \
-takes a unit suffix: m, ft, or a flight level FLnnn (pressure altitude nnn*100 ft); a bare \
+takes a unit suffix: m, ft, km, or a flight level FLnnn (pressure altitude nnn*100 ft); a bare \
 number is in the unit of --unit (metres by default). A negative altitude with a suffix needs \
 -- before it: phugoid atmosphere -- -500ft.\n\
 Output is SI: T [K], p [Pa], rho [kg/m3], a [m/s], mu [Pa s], nu [m2/s]; --units us prints \
@@ -47,7 +47,7 @@ Example:\n  phugoid atmosphere 0 1000 11000 20000\n  phugoid atmosphere -- -500 
 phugoid atmosphere 0 10000 30000 --unit ft --units us\n  \
 phugoid atmosphere 0 10000 30000 --unit ft --offset 10 --json")]
 pub struct Args {
-    /// Geometric altitudes Z: m, ft or FLnnn (a bare number is in the unit of --unit, m by
+    /// Geometric altitudes Z: m, ft, km or FLnnn (a bare number is in the unit of --unit, m by
     /// default).
     #[arg(required = true, allow_negative_numbers = true, value_parser = units::altitude_arg, value_name = "ALTITUDE")]
     pub altitudes: Vec<Value>,

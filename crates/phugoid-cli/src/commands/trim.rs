@@ -23,7 +23,7 @@ Flight: straight and level by default; --climb-angle γ climbs (negative: descen
 --pull-up q a steady pull-up through the flight path; --sideslip β a steady straight
 sideslip (the bank angle is found). Angles take deg or rad (a bare number is deg), rates
 deg/s or rad/s (a bare number is deg/s), speeds m/s, kt, km/h, ft/s, mph (bare m/s),
-altitudes m, ft or FLnnn (bare m).
+altitudes m, ft, km or FLnnn (bare m).
 
 The unknowns are the attitude and the free controls. The Beaver holds its flaps at 0 and its
 engine speed at 1800 rpm; --set NAME=VALUE holds a control at a value in the unit its name
@@ -52,7 +52,7 @@ pub struct TrimArgs {
     /// True airspeed V: m/s, kt, km/h, ft/s or mph (a bare number is m/s).
     #[arg(long, allow_hyphen_values = true, value_parser = units::speed_arg, value_name = "SPEED")]
     pub airspeed: Option<Value>,
-    /// Height h: m, ft or FLnnn (a bare number is m).
+    /// Height h: m, ft, km or FLnnn (a bare number is m).
     #[arg(long, allow_hyphen_values = true, value_parser = units::altitude_arg, value_name = "ALTITUDE")]
     pub altitude: Option<Value>,
     /// Flight-path angle γ, climb positive (a bare number is deg).
