@@ -690,7 +690,10 @@ impl Vehicle for DaveMlVehicle {
             ForceCoefficients::Wind { drag, lift, side } => {
                 let drag_direction =
                     if v > 0.0 { air.velocity_b_m_s * (-1.0 / v) } else { Vector::zero() };
-                let lift_direction = Vector::<Fb>::new(alpha.sin(), 0.0, -alpha.cos());
+                // (sin α, 0, −cos α) with α = atan2(w, u), without the trigonometry.
+                let uw = (u * u + w * w).sqrt();
+                let (sin_alpha, cos_alpha) = if uw > 0.0 { (w / uw, u / uw) } else { (0.0, 1.0) };
+                let lift_direction = Vector::<Fb>::new(sin_alpha, 0.0, -cos_alpha);
                 (drag_direction * read(drag)
                     + lift_direction * read(lift)
                     + Vector::new(0.0, read(side), 0.0))
