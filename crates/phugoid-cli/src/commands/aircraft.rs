@@ -12,6 +12,8 @@ use crate::failure::{CommandResult, Failure, print_out};
 use crate::resolve::Selected;
 use crate::table::{Table, sig};
 use phugoid::aircraft::keys::{self, Kind, Section};
+use phugoid::aircraft::lateral_controls::LATERAL_CONTROL_KEYS;
+use phugoid::aircraft::statics::STATICS_KEYS;
 use phugoid::aircraft::{
     Condition, ConditionRecord, DensitySource, DerivedQuantities, Provenance, database,
 };
@@ -322,6 +324,16 @@ fn show(selected: &Selected, global: Global) -> CommandResult {
             &["CY", "Cl", "Cn"],
         );
     }
+    if let Some(st) = &a.statics {
+        out.push('\n');
+        let _ = writeln!(out, "Static-stability data [statics] (notes ch. 5, 8)");
+        section_table(&mut out, st.source.as_deref(), &st.key_values(), STATICS_KEYS);
+    }
+    if let Some(l) = &a.lateral_controls {
+        out.push('\n');
+        let _ = writeln!(out, "Lateral controls [lateral_controls] (notes ch. 9)");
+        section_table(&mut out, l.source.as_deref(), &l.key_values(), LATERAL_CONTROL_KEYS);
+    }
     out.push('\n');
     let _ = writeln!(
         out,
@@ -332,6 +344,34 @@ fn show(selected: &Selected, global: Global) -> CommandResult {
         "(rho from altitude or muc; muc, mub, CL as above; CX0 = CL sin θ0, CZ0 = -CL cos θ0)"
     );
     print_out(&out)
+}
+
+/// The numbers of an optional section (`[statics]`, `[lateral_controls]` and their sub-tables)
+/// as a table of meaning and symbol, key, value and unit, the keys' metadata from `keys`.
+fn section_table(
+    out: &mut String,
+    source: Option<&str>,
+    values: &[(Section, &'static str, f64)],
+    keys: &[keys::Key],
+) {
+    if let Some(source) = source {
+        let _ = writeln!(out, "source: {source}");
+    }
+    let mut t = Table::new(["quantity", "table", "key", "value", "unit"]);
+    for &(section, name, x) in values {
+        let key = keys.iter().find(|k| k.section == section && k.name == name);
+        let (quantity, unit) = key.map_or((name.to_string(), ""), |k| (label(k), k.unit));
+        let table = match section {
+            Section::Elevator => "statics.elevator",
+            Section::Aileron => "lateral_controls.aileron",
+            Section::Rudder => "lateral_controls.rudder",
+            Section::LateralControls => "lateral_controls",
+            _ => "statics",
+        };
+        let unit = if unit.is_empty() { "-" } else { unit };
+        t.row([quantity, table.to_string(), name.to_string(), format!("{x}"), unit.to_string()]);
+    }
+    out.push_str(&t.render());
 }
 
 /// A row label: meaning and symbol, e.g. "true airspeed of the steady flight V".

@@ -862,3 +862,39 @@ error: {f}: 3 problems found
 ",
     );
 }
+
+/// `aircraft show` prints the `[statics]` section with each key's value as written in the
+/// built-in file (aircraft/illustrative-tailplane.toml: Sh = 6.0 m², CNha = 4.6274 1/rad, the
+/// elevator's Chde = -0.3 1/rad), and no such section for an aircraft without one.
+#[test]
+fn show_prints_the_statics_section_as_the_file_gives_it() {
+    let file = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/illustrative-tailplane.toml"
+    ))
+    .unwrap();
+    let given = |key: &str| -> f64 {
+        let line = file.lines().find(|l| l.split('=').next().unwrap().trim() == key).unwrap();
+        line.split('=').nth(1).unwrap().split('#').next().unwrap().trim().parse().unwrap()
+    };
+    let out = phugoid(&["aircraft", "show", "illustrative-tailplane"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("Static-stability data [statics]"), "{text}");
+    for (key, table, unit) in [
+        ("Sh", "statics", "m^2"),
+        ("CNha", "statics", "1/rad"),
+        ("Chde", "statics.elevator", "1/rad"),
+    ] {
+        let row = text
+            .lines()
+            .find(|l| l.split_whitespace().rev().nth(2) == Some(key))
+            .unwrap_or_else(|| panic!("no row for {key}:\n{text}"));
+        let cells: Vec<&str> = row.split_whitespace().rev().take(4).collect();
+        assert_eq!(cells[0], unit, "{row}");
+        assert_eq!(cells[1].parse::<f64>().unwrap(), given(key), "{row}");
+        assert_eq!(cells[3], table, "{row}");
+    }
+    let out = phugoid(&["aircraft", "show", "citation-500"]);
+    assert!(!stdout(&out).contains("[statics]"));
+}

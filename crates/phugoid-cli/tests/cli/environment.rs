@@ -156,7 +156,7 @@ fn airdata_units_and_errors() {
         (vec!["airdata", "--altitude", "3048", "--cas", "-5kt"], "--cas"),
         (vec!["airdata", "--altitude", "3048"], "--tas"),
         (vec!["airdata", "--altitude", "3048", "--tas", "1", "--mach", "0.3"], "--mach"),
-        (vec!["airdata", "--altitude", "3km", "--tas", "100"], "--altitude"),
+        (vec!["airdata", "--altitude", "3mi", "--tas", "100"], "--altitude"),
     ] {
         let out = phugoid(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
@@ -450,7 +450,12 @@ fn atmosphere_altitudes_take_unit_suffixes_and_flight_levels() {
     assert_eq!(v[0]["altitude_unit"], "FL");
     assert_eq!(num(&v[0], "altitude_given"), 350.0);
     assert_rel("geopotential", num(&v[0], "geopotential_altitude_m"), 10_668.0, 1e-12);
-    let out = phugoid(&["atmosphere", "3km"]);
+    // 1 km = 1000 m: the same row as 11000 m.
+    let v = json(&["atmosphere", "11km", "11000", "--json"]);
+    assert_eq!(num(&v[0], "altitude_m"), 11_000.0);
+    assert_eq!(v[0]["altitude_unit"], "km");
+    assert_eq!(num(&v[0], "pressure_Pa"), num(&v[1], "pressure_Pa"));
+    let out = phugoid(&["atmosphere", "3mi"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
         stderr(&out).contains("ALTITUDE") && stderr(&out).contains("FLnnn"),

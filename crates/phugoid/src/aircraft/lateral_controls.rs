@@ -189,6 +189,44 @@ pub struct ControlHinge {
     pub ch_delta: f64,
 }
 
+impl LateralControls {
+    /// The numbers of `[lateral_controls]` and its `aileron` and `rudder` tables as (table,
+    /// key, value), in the order of [`LATERAL_CONTROL_KEYS`], leaving out what the file did not
+    /// give: what the file writer writes and `phugoid aircraft show` prints (units and meanings:
+    /// [`LATERAL_CONTROL_KEYS`]).
+    pub fn key_values(&self) -> Vec<(Section, &'static str, f64)> {
+        let mut out: Vec<(Section, &'static str, f64)> =
+            [("da_max", self.aileron_limit_rad), ("dr_max", self.rudder_limit_rad)]
+                .into_iter()
+                .filter_map(|(key, x)| x.map(|x| (Section::LateralControls, key, x)))
+                .collect();
+        if let Some(a) = &self.aileron {
+            out.extend(
+                [
+                    ("Sa", a.area_m2),
+                    ("ca", a.chord_m),
+                    ("dda_dsa", a.gearing_rad_m),
+                    ("Chda", a.ch_delta),
+                ]
+                .map(|(key, x)| (Section::Aileron, key, x)),
+            );
+        }
+        if let Some(r) = &self.rudder {
+            out.extend(
+                [
+                    ("Sr", r.area_m2),
+                    ("cr", r.chord_m),
+                    ("ddr_dsr", r.gearing_rad_m),
+                    ("Cha", r.ch_alpha),
+                    ("Chdr", r.ch_delta),
+                ]
+                .map(|(key, x)| (Section::Rudder, key, x)),
+            );
+        }
+        out
+    }
+}
+
 impl ControlHinge {
     /// The hinge-moment coefficient Ch = Chα αc + Chδ δ at the surface angle of attack αc and
     /// the deflection δ, rad.

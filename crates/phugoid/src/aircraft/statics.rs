@@ -290,6 +290,46 @@ impl fmt::Display for MissingTailData {
 }
 
 impl StaticsData {
+    /// The numbers of `[statics]` and `[statics.elevator]` as (table, key, value), in the order
+    /// of [`STATICS_KEYS`], leaving out the optional keys the file did not give: what the file
+    /// writer writes and `phugoid aircraft show` prints (units and meanings: [`STATICS_KEYS`]).
+    pub fn key_values(&self) -> Vec<(Section, &'static str, f64)> {
+        let mut out: Vec<(Section, &'static str, f64)> = [
+            ("Sh", Some(self.tail_area_m2)),
+            ("lh", Some(self.tail_arm_m)),
+            ("Ah", self.tail_aspect_ratio),
+            ("ih", Some(self.incidence_rad)),
+            ("Vh_V", Some(self.speed_ratio)),
+            ("xw", self.x_ac_mac),
+            ("Cmac", Some(self.cm_ac)),
+            ("CNwa", self.cn_w_alpha),
+            ("CNha", Some(self.cn_h_alpha)),
+            ("CNhde", self.cn_h_delta),
+            ("deda", Some(self.downwash_gradient)),
+            ("alpha0", self.alpha0_rad),
+            ("Cmq", self.cm_q),
+        ]
+        .into_iter()
+        .filter_map(|(key, x)| x.map(|x| (Section::Statics, key, x)))
+        .collect();
+        if let Some(e) = &self.elevator {
+            out.extend(
+                [
+                    ("Se", e.area_m2),
+                    ("ce", e.chord_m),
+                    ("dde_dse", e.gearing_rad_m),
+                    ("Ch0", e.ch0),
+                    ("Cha", e.ch_alpha),
+                    ("Chde", e.ch_delta),
+                    ("Chdt", e.ch_delta_t),
+                    ("dte0", e.tab_zero_force_rad),
+                ]
+                .map(|(key, x)| (Section::Elevator, key, x)),
+            );
+        }
+        out
+    }
+
     /// The tail and wing-fuselage data of the stick-fixed model, or the keys that are missing.
     pub fn tail(&self) -> Result<TailData, MissingTailData> {
         let missing: Vec<&'static str> = [

@@ -115,39 +115,7 @@ fn write_statics(out: &mut String, s: &StaticsData) {
     if let Some(source) = &s.source {
         let _ = writeln!(out, "source = {}", quoted(source));
     }
-    let optional = |out: &mut String, key: &str, x: Option<f64>| {
-        if let Some(x) = x {
-            let _ = writeln!(out, "{key} = {}", number(x));
-        }
-    };
-    let _ = writeln!(out, "Sh = {}", number(s.tail_area_m2));
-    let _ = writeln!(out, "lh = {}", number(s.tail_arm_m));
-    optional(out, "Ah", s.tail_aspect_ratio);
-    let _ = writeln!(out, "ih = {}", number(s.incidence_rad));
-    let _ = writeln!(out, "Vh_V = {}", number(s.speed_ratio));
-    optional(out, "xw", s.x_ac_mac);
-    let _ = writeln!(out, "Cmac = {}", number(s.cm_ac));
-    optional(out, "CNwa", s.cn_w_alpha);
-    let _ = writeln!(out, "CNha = {}", number(s.cn_h_alpha));
-    optional(out, "CNhde", s.cn_h_delta);
-    let _ = writeln!(out, "deda = {}", number(s.downwash_gradient));
-    optional(out, "alpha0", s.alpha0_rad);
-    optional(out, "Cmq", s.cm_q);
-    if let Some(e) = &s.elevator {
-        let _ = writeln!(out, "\n[statics.elevator]");
-        for (key, x) in [
-            ("Se", e.area_m2),
-            ("ce", e.chord_m),
-            ("dde_dse", e.gearing_rad_m),
-            ("Ch0", e.ch0),
-            ("Cha", e.ch_alpha),
-            ("Chde", e.ch_delta),
-            ("Chdt", e.ch_delta_t),
-            ("dte0", e.tab_zero_force_rad),
-        ] {
-            let _ = writeln!(out, "{key} = {}", number(x));
-        }
-    }
+    write_tables(out, &s.key_values());
 }
 
 fn write_lateral_controls(out: &mut String, l: &LateralControls) {
@@ -155,33 +123,27 @@ fn write_lateral_controls(out: &mut String, l: &LateralControls) {
     if let Some(source) = &l.source {
         let _ = writeln!(out, "source = {}", quoted(source));
     }
-    for (key, x) in [("da_max", l.aileron_limit_rad), ("dr_max", l.rudder_limit_rad)] {
-        if let Some(x) = x {
-            let _ = writeln!(out, "{key} = {}", number(x));
+    write_tables(out, &l.key_values());
+}
+
+/// `key = value` lines, with a `[table]` header where a sub-table (`statics.elevator`,
+/// `lateral_controls.aileron`, `lateral_controls.rudder`) starts.
+fn write_tables(out: &mut String, values: &[(Section, &str, f64)]) {
+    let mut table = None;
+    for &(section, key, x) in values {
+        if table != Some(section) {
+            let header = match section {
+                Section::Elevator => Some("statics.elevator"),
+                Section::Aileron => Some("lateral_controls.aileron"),
+                Section::Rudder => Some("lateral_controls.rudder"),
+                _ => None,
+            };
+            if let Some(h) = header {
+                let _ = writeln!(out, "\n[{h}]");
+            }
+            table = Some(section);
         }
-    }
-    if let Some(a) = &l.aileron {
-        let _ = writeln!(out, "\n[lateral_controls.aileron]");
-        for (key, x) in [
-            ("Sa", a.area_m2),
-            ("ca", a.chord_m),
-            ("dda_dsa", a.gearing_rad_m),
-            ("Chda", a.ch_delta),
-        ] {
-            let _ = writeln!(out, "{key} = {}", number(x));
-        }
-    }
-    if let Some(r) = &l.rudder {
-        let _ = writeln!(out, "\n[lateral_controls.rudder]");
-        for (key, x) in [
-            ("Sr", r.area_m2),
-            ("cr", r.chord_m),
-            ("ddr_dsr", r.gearing_rad_m),
-            ("Cha", r.ch_alpha),
-            ("Chdr", r.ch_delta),
-        ] {
-            let _ = writeln!(out, "{key} = {}", number(x));
-        }
+        let _ = writeln!(out, "{key} = {}", number(x));
     }
 }
 
