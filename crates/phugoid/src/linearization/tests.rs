@@ -498,3 +498,16 @@ fn beaver_small_elevator_step_follows_the_linear_model() {
         assert!((p[2] - p[3]).abs() <= 0.02 * q_excursion, "q at {t} s: {p:?}");
     }
 }
+
+/// The Beaver linearized at 35 m/s, 2000 ft: its spiral (sideslip content 0.22, between the
+/// thresholds) is named beside the Dutch roll pair, and each of the three asymmetric modes is
+/// the eigenvalue nearest the notes' approximation of it.
+#[test]
+fn beaver_asymmetric_modes_are_named_as_the_notes_approximations_place_them() {
+    let (mut aircraft, point, g) = beaver_trim();
+    let r = linearize_nonlinear(&mut aircraft, &point, g, &[], "trim").unwrap();
+    crate::modes::identify::tests::asymmetric_names_match_the_approximations(
+        &r.extraction.condition,
+        "Beaver at 35 m/s",
+    );
+}

@@ -21,6 +21,16 @@
 //! its two (symmetric) or one/two (asymmetric) eigenvalues, is not forced: the unit is
 //! [`ModeName::Unidentified`] and [`Identification::ambiguity`] says why, as
 //! [`AmbiguityReason`]s.
+//!
+//! One case is settled by elimination, since the asymmetric motion has only the notes' three
+//! eigenmotions (or the lateral phugoid in place of the roll and the spiral): a single
+//! conjugate pair beside two real roots of which neither is sideslip-dominated is the Dutch
+//! roll when its sideslip content is above [`SIDESLIP_LOW`] (not bank-dominated), however much
+//! it banks; and beside a Dutch roll pair, the real roots are the aperiodic roll and the spiral
+//! whatever their sideslip content, told apart by their roll rate as usual. Large aircraft need
+//! this: the Boeing 747 of Etkin & Reid at cruise (built-in `b747-etkin`) has a Dutch roll of
+//! sideslip content 0.25 (it banks three times as much as it sideslips), the DHC-2 Beaver
+//! linearized at 35 m/s a spiral of 0.22.
 
 use super::ModeRoots;
 use super::eigen::{C64, Eigenpair};
@@ -498,6 +508,10 @@ pub(crate) fn asymmetric_groups(e: &[Eigenpair; 4]) -> Groups {
         let scored = (u, content(first, 0, 1), content(first, 2, 3));
         if u.oscillatory { osc.push(scored) } else { real.push(scored) }
     }
+    // One pair beside two real roots neither of which is sideslip-dominated: the roots are the
+    // aperiodic roll and the spiral, the pair the Dutch roll, whatever its bank content.
+    let dutch_roll_by_elimination =
+        osc.len() == 1 && real.len() == 2 && real.iter().all(|(_, b, _)| b < SIDESLIP_HIGH);
     // Conjugate pairs: Dutch roll and/or lateral phugoid (most sideslip first).
     osc.sort_by(|x, y| x.1 > y.1);
     match osc.len() {
@@ -516,7 +530,7 @@ pub(crate) fn asymmetric_groups(e: &[Eigenpair; 4]) -> Groups {
         }
         1 => {
             let (u, b, _) = osc.pop().unwrap();
-            if b >= SIDESLIP_HIGH {
+            if b >= SIDESLIP_HIGH || (b > SIDESLIP_LOW && dutch_roll_by_elimination) {
                 groups.push(NamedGroup { name: ModeName::DutchRoll, indices: u.indices });
             } else if b <= SIDESLIP_LOW {
                 groups.push(NamedGroup { name: ModeName::LateralPhugoid, indices: u.indices });
@@ -535,10 +549,12 @@ pub(crate) fn asymmetric_groups(e: &[Eigenpair; 4]) -> Groups {
     // the aperiodic roll and the spiral.
     let mut dutch_real = MotionRoots::new();
     let mut bank = MotionRoots::new();
+    let dutch_roll_pair = groups.iter().any(|g| g.name == ModeName::DutchRoll);
     for (u, b, p) in real.iter() {
         if b >= SIDESLIP_HIGH {
             dutch_real.push(u);
-        } else if b <= SIDESLIP_LOW {
+        } else if b <= SIDESLIP_LOW || dutch_roll_pair {
+            // Beside a Dutch roll pair a real root can only be the roll or the spiral.
             bank.push((u, p));
         } else {
             why.push(AmbiguityReason::ContentBetweenThresholds {
@@ -629,8 +645,52 @@ fn rename(groups: &mut MotionRoots<NamedGroup>, matches: impl Fn(&NamedGroup) ->
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+
+    /// Each named asymmetric mode of `condition` is, of the four eigenvalues, the one nearest
+    /// to the notes' approximation of that mode (§11-5: `aperiodic_roll`, `dutch_roll_two_dof`,
+    /// `spiral`), a second derivation of the names; and all three are named.
+    pub(crate) fn asymmetric_names_match_the_approximations(
+        condition: &crate::aircraft::Condition,
+        what: &str,
+    ) {
+        let modes = crate::modes::condition_modes(condition).unwrap();
+        let asym = modes.asymmetric.as_ref().unwrap();
+        assert!(asym.ambiguity.is_none(), "{what}: {:?}", asym.ambiguity);
+        let all = asym.eigenvalues_nondim();
+        let approximations = crate::modes::approximations::asymmetric(
+            condition.mu_b(),
+            condition.lift_coefficient(),
+            condition.asymmetric.as_ref().unwrap(),
+        );
+        for (name, approximation) in [
+            (ModeName::AperiodicRoll, "aperiodic_roll"),
+            (ModeName::DutchRoll, "dutch_roll_two_dof"),
+            (ModeName::Spiral, "spiral"),
+        ] {
+            let mode = asym.mode(name).unwrap_or_else(|| panic!("{what}: no {name}"));
+            let a = approximations.iter().find(|a| a.name == approximation).unwrap();
+            let target = a.eigenvalues_nondim[0];
+            let nearest = all
+                .iter()
+                .min_by(|x, y| (*x - target).norm().total_cmp(&(*y - target).norm()))
+                .unwrap();
+            let named = mode.eigenvalues_nondim[0];
+            assert!(
+                (nearest - named).norm() < 1e-12 || (nearest.conj() - named).norm() < 1e-12,
+                "{what}: {name} is λb = {named}, but {approximation} ({target}) is nearest {nearest}"
+            );
+        }
+    }
+
+    /// The Boeing 747 of Etkin & Reid at cruise: its Dutch roll banks three times as much as it
+    /// sideslips (sideslip content 0.25, between the thresholds) and is named by elimination.
+    #[test]
+    fn the_747_dutch_roll_is_named_by_elimination() {
+        let c = crate::aircraft::database::builtin("b747-etkin").unwrap().conditions[0].clone();
+        asymmetric_names_match_the_approximations(&c, "b747-etkin");
+    }
 
     /// The derived serialization and the JSON names of `as_str` (the `modes --json` contract)
     /// are two spellings of one list: they must agree for every mode, including those the
