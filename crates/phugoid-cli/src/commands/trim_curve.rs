@@ -5,7 +5,7 @@
 //! checks of `phugoid::statics::airworthiness`, each pass or fail with its margin.
 
 use crate::Global;
-use crate::commands::statics::{Models, cg_of, models, statics_of};
+use crate::commands::statics::{cg_of, statics_of};
 use crate::failure::{CommandResult, Failure};
 use crate::resolve;
 use crate::table::{Table, sig};
@@ -13,7 +13,7 @@ use crate::units::{self, KT_M_S};
 use anyhow::anyhow;
 use phugoid::statics::airworthiness::{self, Check, Control};
 use phugoid::statics::manoeuvre::{self, Manoeuvre, PitchDamping};
-use phugoid::statics::{StickForceBias, StickFree};
+use phugoid::statics::{Models, StickForceBias, StickFree};
 use phugoid_plot::trim_curve::{CurveFigure, CurvePanel};
 use serde::Serialize;
 use std::io::Write as _;
@@ -119,7 +119,7 @@ pub fn run(args: Args, global: Global) -> CommandResult {
     let selected = resolve::select(&args.aircraft)?;
     let statics = statics_of(&selected)?;
     let c = selected.condition();
-    let Models { fixed, free } = models(&selected, statics);
+    let Models { fixed, free, .. } = Models::new(selected.condition(), statics);
     let fixed =
         fixed.map_err(|e| Failure::Data(anyhow!("the trim curve of '{}' {e}", selected.origin)))?;
     let xcg = cg_of(&selected).map_err(|e| Failure::usage(format!("trim-curve {e}")))?;

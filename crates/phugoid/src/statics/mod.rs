@@ -12,6 +12,7 @@
 //! | [`manoeuvre`] | ch. 8 | dδe/dn, xm,fix, xm,free, dFe/dn (pull-up, steady turn) |
 //! | [`estimates`] | ch. 6, 7 | derivatives from geometry (Table 6-1, lateral), cg shift (Table 6-2) |
 //! | [`airworthiness`] | — | Part 23/25 checks on the curves |
+//! | [`report`] | ch. 5, 8 | every value above at one condition and cg, with symbol, unit and source (`phugoid statics`) |
 //!
 //! ## Conventions
 //! - x positions aft of the leading edge of the MAC, as fractions of c̄ (`_mac`); lengths m.
@@ -34,11 +35,13 @@ pub mod data;
 pub mod equilibrium;
 pub mod estimates;
 pub mod manoeuvre;
+pub mod report;
 pub mod stick_fixed;
 pub mod stick_free;
 
 pub use data::{ElevatorData, RangeProblem, TailData, WingGeometry};
 pub use equilibrium::Equilibrium;
+pub use report::{Models, StaticsReport, StaticsValue};
 pub use stick_fixed::StickFixed;
 pub use stick_free::{StickForceBias, StickFree};
 
