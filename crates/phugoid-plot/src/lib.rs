@@ -10,6 +10,7 @@ pub mod handling;
 pub mod locus;
 pub mod response;
 pub mod roots;
+pub mod simulation;
 pub mod stability_diagram;
 pub mod trim_curve;
 

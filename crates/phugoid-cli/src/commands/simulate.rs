@@ -9,8 +9,7 @@ use crate::output::Pending;
 use anyhow::{Context, anyhow};
 use phugoid::dynamics::output::{Columns, history};
 use phugoid::dynamics::scenario::parse_scenario;
-use phugoid::history::{OutputColumn, TimeHistory};
-use phugoid_plot::response::{Panel, ResponseFigure};
+use phugoid::history::OutputColumn;
 use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -142,9 +141,7 @@ pub fn run(args: Args, global: Global) -> CommandResult {
             })?;
     }
     if let (Some(pending), Some(path)) = (&plot_file, &args.plot) {
-        let figure =
-            ResponseFigure { title: scenario.name.clone(), history: &si, panels: panels(&si) };
-        figure
+        phugoid_plot::simulation::figure(scenario.name.clone(), &si)
             .draw(pending.temp_path())
             .map_err(|e| Failure::Data(anyhow!(e).context(format!("--plot {}", path.display()))))?;
     }
@@ -186,26 +183,4 @@ pub fn run(args: Args, global: Global) -> CommandResult {
         }
     }
     Ok(())
-}
-
-/// Altitude, the NED velocity components, the Euler angles and the body rates (degrees).
-fn panels(history: &TimeHistory) -> Vec<Panel> {
-    const SHOWN: [&str; 10] = [
-        "altitude_m",
-        "velocity_north_m_s",
-        "velocity_east_m_s",
-        "velocity_down_m_s",
-        "roll_rad",
-        "pitch_rad",
-        "yaw_rad",
-        "p_rad_s",
-        "q_rad_s",
-        "r_rad_s",
-    ];
-    history
-        .channels()
-        .iter()
-        .filter(|c| SHOWN.contains(&c.name))
-        .map(|c| Panel::new(c, true))
-        .collect()
 }
