@@ -1,7 +1,8 @@
 //! The nonlinear 6-DOF simulator ([`phugoid::dynamics`]): a scenario (the TOML of
 //! `phugoid simulate`, its vehicle from DAVE-ML files or a built-in aircraft's derivative
 //! model) flown by the library with the GIL released; the time history as numpy columns with
-//! their names and units, SI or the NESC check-case columns.
+//! their names and units, SI or the NESC check-case columns, and the figure of
+//! `phugoid simulate --plot` as SVG.
 
 use numpy::PyArray1;
 use phugoid::dynamics::output::{Columns, history};
@@ -34,7 +35,11 @@ fn read_bounded(path: &Path) -> Result<String, String> {
 /// `phugoid.Simulation` wraps it.
 #[pyclass(name = "_Simulation", module = "phugoid", frozen)]
 pub struct PySimulation {
-    history: TimeHistory,
+    /// The SI channels (`altitude_m`, `roll_rad`, …): the figure's, and the columns unless
+    /// `nesc`.
+    si: TimeHistory,
+    /// The NESC check-case columns, when they were asked for: then the columns.
+    nesc: Option<TimeHistory>,
     name: String,
     steps: u64,
     rate_evaluations: u64,
@@ -58,8 +63,8 @@ impl PySimulation {
 
     /// Time (`time_s`, or `time` in the NESC columns), then every channel.
     fn columns<'py>(&self, py: Python<'py>) -> Vec<OutColumn<'py>> {
-        let h = &self.history;
-        let time_name = if h.get("altitudeMsl_ft").is_some() { "time" } else { "time_s" };
+        let h = self.nesc.as_ref().unwrap_or(&self.si);
+        let time_name = if self.nesc.is_some() { "time" } else { "time_s" };
         let mut out = vec![(
             time_name.to_owned(),
             "s".to_owned(),
@@ -78,6 +83,13 @@ impl PySimulation {
             ));
         }
         out
+    }
+
+    /// The figure of `phugoid simulate --plot` ([`phugoid_plot::simulation`]: h, V_N, V_E,
+    /// V_D, ψ, θ, φ, p, q, r against t, from the SI channels whatever the columns) as SVG text.
+    fn svg(&self, py: Python<'_>) -> PyResult<String> {
+        let figure = phugoid_plot::simulation::figure(self.name.clone(), &self.si);
+        py.detach(|| crate::plots::svg(|p| figure.draw(p)))
     }
 }
 
@@ -112,9 +124,9 @@ pub fn simulate_scenario(
                 .map_err(|e| format!("{origin}: the run failed: {e}"))
         })
         .map_err(PyValueError::new_err)?;
-    let columns = if nesc { Columns::Nesc } else { Columns::Si };
     Ok(PySimulation {
-        history: history(&samples, columns),
+        si: history(&samples, Columns::Si),
+        nesc: nesc.then(|| history(&samples, Columns::Nesc)),
         name: scenario.name,
         steps: statistics.steps,
         rate_evaluations: statistics.rate_evaluations,

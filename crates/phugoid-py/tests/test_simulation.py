@@ -91,3 +91,141 @@ def test_a_missing_dave_ml_file_is_a_value_error(tmp_path):
     text = (CASE6 / "scenario.toml").read_text()
     with pytest.raises(ValueError, match=r"\[vehicle\]"):
         phugoid.simulate("moved.toml", text=text, base_dir=tmp_path)
+
+
+# --------------------------------------------------------------------------------------------
+# The notebook figure (`_repr_svg_`): the figure of `phugoid simulate --plot`, read back from
+# the SVG: its panels' labels with SI units, and each curve's pixels mapped back to numbers by
+# the panel's own tick labels agree with the simulated channel.
+
+import xml.etree.ElementTree as ET
+
+SVG = "{http://www.w3.org/2000/svg}"
+CURVE = "#0046A0"  # the colour the plot crate draws data in
+
+#: The figure's panels, by SI channel, with the axis label they must carry.
+PANELS = {
+    "velocity_north_m_s": "V_N [m/s]",
+    "velocity_east_m_s": "V_E [m/s]",
+    "velocity_down_m_s": "V_D [m/s]",
+    "altitude_m": "h [m]",
+    "yaw_rad": "ψ [deg]",
+    "pitch_rad": "θ [deg]",
+    "roll_rad": "φ [deg]",
+    "p_rad_s": "p [deg/s]",
+    "q_rad_s": "q [deg/s]",
+    "r_rad_s": "r [deg/s]",
+}
+
+
+def _points(polyline):
+    return np.array([[float(v) for v in p.split(",")] for p in polyline.get("points").split()])
+
+
+def _panels(svg):
+    """{axis label: {"y": y ticks [(pixel y, value)], "x": x ticks [(pixel x, value)],
+    "curve": the data's points, "axis": the y axis' end pixels}} of each panel, in drawing order: a panel starts at its rotated axis label."""
+    root = ET.fromstring(svg)
+    assert root.tag == SVG + "svg"
+    panels, current = {}, None
+    for e in root.iter():
+        text = (e.text or "").strip()
+        if e.tag == SVG + "text" and "rotate" in (e.get("transform") or ""):
+            current = panels.setdefault(text, {"y": [], "x": [], "curve": None, "axis": None})
+        elif current is None:
+            continue
+        elif e.tag == SVG + "text" and e.get("text-anchor") == "end":
+            current["y"].append((float(e.get("y")), float(text)))
+        elif e.tag == SVG + "text" and e.get("dy") == "0.76em" and text != "t [s]":
+            current["x"].append((float(e.get("x")), float(text)))
+        elif e.tag == SVG + "polyline" and e.get("stroke") == CURVE:
+            current["curve"] = _points(e)
+        elif e.tag == SVG + "polyline" and current["axis"] is None:
+            # The y axis: the panel's first line, vertical, its ends the axis range.
+            p = _points(e)
+            if len(p) == 2 and p[0, 0] == p[1, 0]:
+                current["axis"] = p[:, 1]
+    return root, panels
+
+
+def _to_value(ticks, pixels):
+    """Pixel coordinates to values by the straight line through the tick labels."""
+    px, v = np.array(ticks).T
+    slope, intercept = np.polyfit(px, v, 1)
+    return intercept + slope * np.asarray(pixels), abs(slope)
+
+
+@pytest.fixture(scope="module")
+def case6():
+    return phugoid.simulate(CASE6 / "scenario.toml")
+
+
+@pytest.fixture(scope="module")
+def manoeuvre():
+    # The Ce500 with an elevator and an aileron step: every panel's channel moves.
+    return phugoid.simulate_aircraft(
+        "citation-500:cruise", duration_s=20, altitude_m=2000, airspeed_m_s=59.9,
+        output_interval_s=0.1, controls={"delta_e": -0.01, "delta_a": 0.01},
+    )
+
+
+def _check_curve(run, name, panel):
+    """The panel's curve, read back through its tick labels, spans the channel's values
+    (angles in deg) over the run's time."""
+    values = np.asarray(run[name])
+    if name.endswith("_rad") or name.endswith("_rad_s"):
+        values = np.degrees(values)
+    assert np.ptp(values) > 0, name
+    drawn, per_px = _to_value(panel["y"], panel["curve"][:, 1])
+    # The pixels are whole numbers: the drawn extremes within 1.5 px of the channel's.
+    tol = 1.5 * per_px
+    assert tol < 0.1 * max(np.ptp(values), np.abs(values).max()), name
+    assert drawn.min() == pytest.approx(values.min(), abs=tol), name
+    assert drawn.max() == pytest.approx(values.max(), abs=tol), name
+    t = np.asarray(run.time_s)
+    times, per_px_t = _to_value(panel["x"], panel["curve"][:, 0])
+    assert times.min() == pytest.approx(t[0], abs=1.5 * per_px_t), name
+    assert times.max() == pytest.approx(t[-1], abs=1.5 * per_px_t), name
+
+
+def test_repr_svg_is_the_simulate_figure_with_si_labels(manoeuvre):
+    root, panels = _panels(manoeuvre._repr_svg_())
+    texts = [(e.text or "").strip() for e in root.iter(SVG + "text")]
+    assert manoeuvre.name in texts                  # the title: the scenario's name
+    assert texts.count("t [s]") == 2                # the time axis, under each column
+    assert set(panels) == set(PANELS.values())
+    # Two columns of five panels: 2 x 640 px wide.
+    assert root.get("width") == "1280"
+
+
+def test_svg_curves_span_the_simulated_values(manoeuvre, case6):
+    _, panels = _panels(manoeuvre.svg())
+    for name, label in PANELS.items():
+        _check_curve(manoeuvre, name, panels[label])
+    # The dropped sphere falls thousands of metres: its altitude axis spans all of them, and
+    # its curve and that of the sinking speed V_D match the run.
+    _, drop = _panels(case6.svg())
+    h = np.asarray(case6.altitude_m)
+    assert np.ptp(h) > 1000
+    axis, _ = _to_value(drop["h [m]"]["y"], drop["h [m]"]["axis"])
+    assert axis.min() <= h.min() and axis.max() >= h.max()
+    _check_curve(case6, "altitude_m", drop["h [m]"])
+    _check_curve(case6, "velocity_down_m_s", drop["V_D [m/s]"])
+
+
+def test_nesc_columns_draw_the_same_si_figure(case6):
+    nesc = phugoid.simulate(CASE6 / "scenario.toml", nesc=True)
+    assert "altitude_m" not in nesc and "altitudeMsl_ft" in nesc
+    assert nesc.svg() == case6.svg()
+
+
+def test_an_unpickled_simulation_keeps_its_channels_but_not_its_figure(case6):
+    import pickle
+
+    back = pickle.loads(pickle.dumps(case6))
+    assert back.name == case6.name and back.steps == case6.steps
+    assert list(back) == list(case6)
+    assert np.array_equal(back.altitude_m, case6.altitude_m) and back.altitude_m.unit == "m"
+    assert back._repr_svg_() is None
+    with pytest.raises(ValueError, match="unpickled"):
+        back.svg()

@@ -32,17 +32,72 @@ class Simulation(Mapping[str, np.ndarray]):
         The unit of each channel.
     steps, rate_evaluations, rejected_steps : int
         Integration steps, evaluations of the equations of motion, rejected steps (adaptive).
+
+    Notes
+    -----
+    In a notebook a simulation shows as the figure of ``phugoid simulate --plot`` (its
+    ``_repr_svg_``): altitude h [m], the Earth-relative velocity components V_N, V_E, V_D
+    [m/s], the Euler angles ψ, θ, φ [deg] and the body rates p, q, r [deg/s] against time
+    t [s], drawn by the library's plot crate whichever columns (SI or NESC) were asked for.
     """
 
-    def __init__(self, native) -> None:
+    def __init__(self, native, state: Optional[tuple] = None) -> None:
         from . import Channel
 
-        self.name: str = native.name()
-        self.steps, self.rate_evaluations, self.rejected_steps = native.statistics()
+        # `native` is the library's run; None for a simulation unpickled from its columns
+        # (then it has no figure).
+        self._native = native
+        if native is not None:
+            self.name: str = native.name()
+            self.steps, self.rate_evaluations, self.rejected_steps = native.statistics()
+            columns = native.columns()
+        else:
+            self.name, (self.steps, self.rate_evaluations, self.rejected_steps), columns = state
         self._channels: Dict[str, np.ndarray] = {
             name: Channel(values, name, unit, symbol, description)
-            for name, unit, symbol, description, values in native.columns()
+            for name, unit, symbol, description, values in columns
         }
+
+    def __reduce__(self):
+        columns = [
+            (c.name, c.unit, c.symbol, c.description, np.asarray(c)) for c in self._channels.values()
+        ]
+        statistics = (self.steps, self.rate_evaluations, self.rejected_steps)
+        return (Simulation, (None, (self.name, statistics, columns)))
+
+    def svg(self) -> str:
+        """The figure of ``phugoid simulate --plot`` as SVG text.
+
+        Ten panels on one time axis t [s]: h [m]; V_N, V_E, V_D [m/s] (Earth-relative,
+        north-east-down); ψ, θ, φ [deg]; p, q, r [deg/s] (body rates relative to the inertial
+        frame), titled with the scenario's name.
+
+        Returns
+        -------
+        str
+            A standalone SVG document.
+
+        Raises
+        ------
+        ValueError
+            An unpickled simulation (it keeps its columns only), or a run the figure cannot
+            draw (fewer than two samples, a non-finite value).
+        """
+        if self._native is None:
+            raise ValueError("an unpickled Simulation holds its channels only: run it again")
+        return self._native.svg()
+
+    def _repr_svg_(self) -> Optional[str]:
+        """The notebook display: :meth:`svg`, or None (the text repr) for an unpickled
+        simulation."""
+        if self._native is None:
+            return None
+        return self.svg()
+
+    def __repr__(self) -> str:
+        time = self._channels.get("time_s", self._channels.get("time"))
+        end = float(time[-1]) if time is not None and len(time) else float("nan")
+        return f"Simulation({self.name!r}, {len(time) if time is not None else 0} samples, 0 to {end:g} s)"
 
     def __getitem__(self, key: str) -> np.ndarray:
         return self._channels[key]
