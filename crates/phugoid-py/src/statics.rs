@@ -1,7 +1,8 @@
 //! Static longitudinal stability and control ([`phugoid::statics`], notes ch. 5, 8) of an
 //! aircraft with a `[statics]` section at one of its conditions: the neutral and manoeuvre
 //! points stick fixed and free, the static margin, Cmα and Cmδ, the elevator trim curve
-//! δe(Ve) and the stick-force curve Fe(Ve) over numpy arrays of equivalent airspeed.
+//! δe(Ve) and the stick-force curve Fe(Ve) over numpy arrays of equivalent airspeed; and the
+//! report of `phugoid statics` ([`StaticsReport`], the library's, shared with the CLI).
 //!
 //! A value that needs data the aircraft lacks raises `ValueError` with the library's reason
 //! (e.g. no elevator hinge-moment data for the stick-free values), never a guess.
@@ -10,7 +11,7 @@ use crate::aircraft::{PyAircraft, PyCondition};
 use numpy::{PyArray1, PyReadonlyArray1};
 use phugoid::aircraft::Condition;
 use phugoid::statics::manoeuvre::{self, Manoeuvre, PitchDamping};
-use phugoid::statics::{StickFixed, StickForceBias, StickFree, Unavailable, WingGeometry};
+use phugoid::statics::{Models, StaticsReport, StickFixed, StickForceBias, StickFree};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -22,7 +23,21 @@ pub struct PyStatics {
     free: Result<StickFree, String>,
     damping: Result<PitchDamping, String>,
     condition: Condition,
+    /// The report of `phugoid statics` at the condition and its xcg.
+    report: StaticsReport,
 }
+
+/// One value of the report: key, symbol, quantity, value (None when absent), unit, source,
+/// note (why it is absent).
+type ReportRow = (
+    &'static str,
+    &'static str,
+    &'static str,
+    Option<f64>,
+    &'static str,
+    &'static str,
+    Option<String>,
+);
 
 fn err<T>(r: &Result<T, String>) -> PyResult<&T> {
     r.as_ref().map_err(|e| PyValueError::new_err(e.clone()))
@@ -67,6 +82,21 @@ fn curve<'py>(
 
 #[pymethods]
 impl PyStatics {
+    /// The report of `phugoid statics --json` (aircraft, condition, source, values by key),
+    /// as JSON text.
+    fn report_json(&self) -> PyResult<String> {
+        serde_json::to_string(&self.report).map_err(crate::errors::value_error)
+    }
+
+    /// The values of the report in the order of the CLI's table.
+    fn report_rows(&self) -> Vec<ReportRow> {
+        self.report
+            .values
+            .iter()
+            .map(|v| (v.key, v.symbol, v.quantity, v.value, v.unit, v.from, v.note.clone()))
+            .collect()
+    }
+
     /// CNα = CNwα + CNhα (1 − dε/dα)(Vh/V)² Sh/S, 1/rad.
     fn cn_alpha(&self) -> PyResult<f64> {
         Ok(err(&self.fixed)?.cn_alpha())
@@ -202,21 +232,7 @@ pub fn statics_of(
         ))
     })?;
     let c = condition.condition.clone();
-    let g = c.geometry();
-    let wing = WingGeometry { area_m2: g.wing_area_m2, chord_m: g.chord_m, span_m: g.span_m };
-    let fixed = statics.tail().map(|t| StickFixed::new(wing, t)).map_err(|e| e.to_string());
-    let free = match (&fixed, statics.elevator) {
-        (Ok(f), elevator) => StickFree::new(*f, elevator).map_err(|e| e.to_string()),
-        (Err(e), Some(_)) => Err(e.clone()),
-        (Err(e), None) => Err(format!("{e}; and {}", Unavailable::HingeMoments)),
-    };
-    let damping = c
-        .symmetric
-        .map(|s| s.derivatives().cm_q)
-        .or(statics.cm_q)
-        .map(|cm_q| PitchDamping { cm_q, mu_c: c.mu_c() })
-        .ok_or_else(|| {
-            "needs Cmq: the condition has no [condition.symmetric] and [statics] no Cmq".to_string()
-        });
-    Ok(PyStatics { fixed, free, damping, condition: c })
+    let Models { fixed, free, damping } = Models::new(&c, statics);
+    let report = StaticsReport::new(&a.name, &c, statics);
+    Ok(PyStatics { fixed, free, damping, condition: c, report })
 }

@@ -1528,7 +1528,7 @@ def root_locus(
 
 from .simulation import ScenarioFileError, Simulation, simulate, simulate_aircraft  # noqa: E402
 from .daveml import CheckShot, DaveMlModel, Variable  # noqa: E402
-from .statics import Statics, statics  # noqa: E402
+from .statics import Statics, StaticsValue, statics  # noqa: E402
 from .flight_test import FlightTestReduction, reduce_flight_test  # noqa: E402
 from .attitude import (  # noqa: E402
     SEQUENCES,
@@ -1547,6 +1547,7 @@ __all__ += [
     "Variable",
     "CheckShot",
     "Statics",
+    "StaticsValue",
     "statics",
     "FlightTestReduction",
     "reduce_flight_test",

@@ -262,6 +262,16 @@ class _DaveMlModel:
 class _Statics:
     """The library's stick-fixed and stick-free models, behind phugoid.Statics."""
 
+    def report_json(self) -> str:
+        """The report of ``phugoid statics --json`` (aircraft, condition, source, values by
+        key), JSON text."""
+        ...
+    def report_rows(
+        self,
+    ) -> List[Tuple[str, str, str, Optional[float], str, str, Optional[str]]]:
+        """(key, symbol, quantity, value in SI or None, unit, from, note) per value, in the
+        CLI's table order."""
+        ...
     def cn_alpha(self) -> float: ...
     def neutral_point_fixed_mac(self) -> float: ...
     def neutral_point_free_mac(self) -> float: ...
