@@ -232,7 +232,7 @@ pub fn statics_of(
         ))
     })?;
     let c = condition.condition.clone();
-    let Models { fixed, free, damping } = Models::new(&c, statics);
-    let report = StaticsReport::new(&a.name, &c, statics);
+    let Models { fixed, free, damping } = statics.models(&c);
+    let report = statics.report(&a.name, &c);
     Ok(PyStatics { fixed, free, damping, condition: c, report })
 }

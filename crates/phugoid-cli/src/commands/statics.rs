@@ -5,7 +5,7 @@
 //! Each value names the formula and data it came from; a value that needs data the aircraft
 //! lacks (the wing-fuselage data, the elevator hinge data, Cmq, the cg) is absent (`null` in
 //! JSON) with a note saying what is missing, never a guess. The cg is `--cg` (global), else
-//! the condition's `xcg`. The values are the library's [`StaticsReport`] (shared with the
+//! the condition's `xcg`. The values are the library's `phugoid::statics::StaticsReport` (shared with the
 //! Python module's `Statics.report()`); this module prints them.
 
 use crate::Global;
@@ -14,7 +14,6 @@ use crate::resolve::{self, Selected};
 use crate::table::{Table, sig};
 use anyhow::anyhow;
 use phugoid::aircraft::statics::StaticsData;
-use phugoid::statics::StaticsReport;
 use std::io::Write as _;
 
 /// Arguments of `phugoid statics`.
@@ -55,7 +54,7 @@ pub fn run(args: Args, global: Global) -> CommandResult {
     let selected = resolve::select(&args.aircraft)?;
     let statics = statics_of(&selected)?;
     let c = selected.condition();
-    let report = StaticsReport::new(&selected.aircraft.name, c, statics);
+    let report = statics.report(&selected.aircraft.name, c);
     if global.json {
         let text = serde_json::to_string_pretty(&report).map_err(anyhow::Error::from)?;
         outln!("{text}");

@@ -119,7 +119,7 @@ pub fn run(args: Args, global: Global) -> CommandResult {
     let selected = resolve::select(&args.aircraft)?;
     let statics = statics_of(&selected)?;
     let c = selected.condition();
-    let Models { fixed, free, .. } = Models::new(selected.condition(), statics);
+    let Models { fixed, free, .. } = statics.models(selected.condition());
     let fixed =
         fixed.map_err(|e| Failure::Data(anyhow!("the trim curve of '{}' {e}", selected.origin)))?;
     let xcg = cg_of(&selected).map_err(|e| Failure::usage(format!("trim-curve {e}")))?;

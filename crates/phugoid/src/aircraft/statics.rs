@@ -16,7 +16,10 @@
 
 use super::keys::Absent::{Optional, Required, Zero};
 use super::keys::{Key, Kind, Section};
-use crate::statics::{ElevatorData, TailData};
+use crate::aircraft::Condition;
+use crate::statics::manoeuvre::PitchDamping;
+use crate::statics::report::{Flight, Models, StaticsReport};
+use crate::statics::{ElevatorData, StickFixed, StickFree, TailData, Unavailable, WingGeometry};
 use std::fmt;
 
 /// A number key of the `[statics]` tables.
@@ -290,6 +293,43 @@ impl fmt::Display for MissingTailData {
 }
 
 impl StaticsData {
+    /// The stick-fixed and stick-free models of this data with the wing (S, c̄, b) of
+    /// `condition`, and its pitch damping (the condition's symmetric Cmq, else `[statics]`
+    /// Cmq, per qc̄/V, with the condition's μc = m/(ρSc̄)); for each what is missing instead.
+    pub fn models(&self, condition: &Condition) -> Models {
+        let g = condition.geometry();
+        let wing = WingGeometry { area_m2: g.wing_area_m2, chord_m: g.chord_m, span_m: g.span_m };
+        let fixed = self.tail().map(|t| StickFixed::new(wing, t)).map_err(|e| e.to_string());
+        let free = match (&fixed, self.elevator) {
+            (Ok(f), elevator) => StickFree::new(*f, elevator).map_err(|e| e.to_string()),
+            (Err(e), Some(_)) => Err(e.clone()),
+            (Err(e), None) => Err(format!("{e}; and {}", Unavailable::HingeMoments)),
+        };
+        let damping = condition
+            .symmetric
+            .map(|s| s.derivatives().cm_q)
+            .or(self.cm_q)
+            .map(|cm_q| PitchDamping { cm_q, mu_c: condition.mu_c() })
+            .ok_or_else(|| {
+                "needs Cmq: the condition has no [condition.symmetric] and [statics] no Cmq"
+                    .to_string()
+            });
+        Models { fixed, free, damping }
+    }
+
+    /// The static-stability report (`phugoid statics`) of the aircraft named `aircraft`, with
+    /// this data, at `condition` and its cg (the condition's xcg), CN = W/(½ρV²S) and ½ρV².
+    pub fn report(&self, aircraft: &str, condition: &Condition) -> StaticsReport {
+        let flight = Flight {
+            x_cg_mac: condition.x_cg(),
+            normal_force_coefficient: condition.lift_coefficient(),
+            weight_n: condition.weight_n(),
+            dynamic_pressure_pa: condition.dynamic_pressure_pa(),
+        };
+        let models = self.models(condition);
+        StaticsReport::new(aircraft, &condition.name, self.source.as_deref(), &models, &flight)
+    }
+
     /// The tail and wing-fuselage data of the stick-fixed model, or the keys that are missing.
     pub fn tail(&self) -> Result<TailData, MissingTailData> {
         let missing: Vec<&'static str> = [
@@ -338,5 +378,46 @@ impl StaticsData {
             downwash_gradient: self.downwash_gradient,
             alpha0_rad: self.alpha0_rad.unwrap_or(0.0),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::statics::StaticsReport;
+
+    /// The report of the illustrative tailplane aircraft at its condition (`[statics]` and
+    /// condition from the built-in file).
+    fn report() -> StaticsReport {
+        let a = crate::aircraft::database::builtin("illustrative-tailplane")
+            .expect("a built-in aircraft");
+        let statics = a.statics.as_ref().expect("it has a [statics] section");
+        statics.report(&a.name, &a.conditions[0])
+    }
+
+    #[test]
+    fn the_values_are_in_the_order_of_the_keys_and_serialize_by_key() {
+        let r = report();
+        let keys: Vec<_> = r.values.iter().map(|v| v.key).collect();
+        assert_eq!(keys, StaticsReport::KEYS);
+        let json = serde_json::to_value(&r).expect("the report serializes");
+        let object = json["values"].as_object().expect("values by key");
+        assert_eq!(object.len(), StaticsReport::KEYS.len());
+        let xn = r.get("xn_fix_mac").and_then(|v| v.value).expect("a neutral point");
+        assert_eq!(json["values"]["xn_fix_mac"]["value"].as_f64(), Some(xn));
+        assert_eq!(json["values"]["xn_fix_mac"]["symbol"].as_str(), Some("xn,fix/c̄"));
+        assert!(json["values"]["xn_fix_mac"].get("key").is_none());
+    }
+
+    /// The tail load is the equilibrium's tail normal force times (Vh/V)² ½ρV² Sh, and the
+    /// report's margins are differences of its own points.
+    #[test]
+    fn the_report_is_consistent_with_its_models() {
+        let r = report();
+        let v = |k: &str| r.get(k).and_then(|v| v.value).unwrap_or_else(|| panic!("{k}"));
+        assert!((v("static_margin_fix") - (v("xn_fix_mac") - v("xcg_mac"))).abs() < 1e-15);
+        assert!((v("manoeuvre_margin_free") - (v("xm_free_mac") - v("xcg_mac"))).abs() < 1e-15);
+        assert!((v("manoeuvre_gap_mac") - (v("xm_fix_mac") - v("xn_fix_mac"))).abs() < 1e-15);
+        assert!((v("Cma") - v("CNa") * (v("xcg_mac") - v("xn_fix_mac"))).abs() < 1e-12);
+        assert!((v("dde_da") - -v("Cma") / v("Cmde")).abs() < 1e-12);
     }
 }

@@ -41,7 +41,7 @@ pub mod stick_free;
 
 pub use data::{ElevatorData, RangeProblem, TailData, WingGeometry};
 pub use equilibrium::Equilibrium;
-pub use report::{Models, StaticsReport, StaticsValue};
+pub use report::{Flight, Models, StaticsReport, StaticsValue};
 pub use stick_fixed::StickFixed;
 pub use stick_free::{StickForceBias, StickFree};
 

@@ -10,18 +10,23 @@
 //!
 //! Conventions are those of [`crate::statics`]: positions as fractions of c̄ aft of the
 //! leading edge of the MAC, angles rad, forces N, δe positive trailing edge down, Fe positive
-//! push, Lh positive up. The cg is the condition's `xcg` ([`Condition::x_cg`]).
+//! push, Lh positive up.
+//!
+//! This module takes the models and the flight as plain numbers ([`Models`], [`Flight`]);
+//! [`StaticsData::report`](crate::aircraft::statics::StaticsData::report) builds them from an
+//! aircraft's `[statics]` section and a condition (the `aircraft` module builds on `statics`,
+//! not the reverse).
 
 use super::equilibrium::Equilibrium;
 use super::manoeuvre::{self, Manoeuvre, PitchDamping};
-use super::{StickFixed, StickForceBias, StickFree, Unavailable, WingGeometry};
-use crate::aircraft::Condition;
-use crate::aircraft::statics::StaticsData;
+use super::{StickFixed, StickForceBias, StickFree};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 
-/// The stick-fixed and stick-free models of a `[statics]` section with the wing of a
-/// condition, or for each what data it lacks.
+/// The stick-fixed and stick-free models of an aircraft with the wing of a condition, and its
+/// pitch damping, or for each what data it lacks
+/// ([`StaticsData::models`](crate::aircraft::statics::StaticsData::models) builds them from a
+/// `[statics]` section).
 #[derive(Debug, Clone)]
 pub struct Models {
     /// The stick-fixed model (Cm(CN), xn,fix, δe(Ve)), or the `[statics]` keys it lacks.
@@ -34,28 +39,17 @@ pub struct Models {
     pub damping: Result<PitchDamping, String>,
 }
 
-impl Models {
-    /// The models of `statics` with the wing (S, c̄, b) and flight (μc) of `condition`.
-    pub fn new(condition: &Condition, statics: &StaticsData) -> Self {
-        let g = condition.geometry();
-        let wing = WingGeometry { area_m2: g.wing_area_m2, chord_m: g.chord_m, span_m: g.span_m };
-        let fixed = statics.tail().map(|t| StickFixed::new(wing, t)).map_err(|e| e.to_string());
-        let free = match (&fixed, statics.elevator) {
-            (Ok(f), elevator) => StickFree::new(*f, elevator).map_err(|e| e.to_string()),
-            (Err(e), Some(_)) => Err(e.clone()),
-            (Err(e), None) => Err(format!("{e}; and {}", Unavailable::HingeMoments)),
-        };
-        let damping = condition
-            .symmetric
-            .map(|s| s.derivatives().cm_q)
-            .or(statics.cm_q)
-            .map(|cm_q| PitchDamping { cm_q, mu_c: condition.mu_c() })
-            .ok_or_else(|| {
-                "needs Cmq: the condition has no [condition.symmetric] and [statics] no Cmq"
-                    .to_string()
-            });
-        Self { fixed, free, damping }
-    }
+/// The flight condition of a report.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flight {
+    /// The cg xcg/c̄ aft of the leading edge of the MAC, if known.
+    pub x_cg_mac: Option<f64>,
+    /// The normal-force coefficient CN = W/(½ρV²S) of the steady flight, -.
+    pub normal_force_coefficient: f64,
+    /// The weight W, N.
+    pub weight_n: f64,
+    /// The dynamic pressure ½ρV², Pa.
+    pub dynamic_pressure_pa: f64,
 }
 
 /// One value of the report.
@@ -154,24 +148,30 @@ impl StaticsReport {
         "tail_load_n",
     ];
 
-    /// The report of `statics` (the `[statics]` section of the aircraft `aircraft`) at
-    /// `condition`, its cg the condition's `xcg`. The manoeuvre values are for a pull-up; the
-    /// stick force per g has no downspring or bobweight.
-    pub fn new(aircraft: &str, condition: &Condition, statics: &StaticsData) -> Self {
-        let c = condition;
-        let Models { fixed, free, damping } = Models::new(c, statics);
-        let xcg =
-            c.x_cg().ok_or_else(|| "needs the cg: give --cg X or the condition's xcg".to_string());
-        let cn = c.lift_coefficient();
-        let weight = c.weight_n();
-        let fx_cg = both(&fixed, &xcg);
-        let fr_cg = both(&free, &xcg);
+    /// The report of the aircraft `aircraft` (its static-stability data from `source`) at the
+    /// condition `condition`, flown as `flight`, with the `models` of its data. The manoeuvre
+    /// values are for a pull-up; the stick force per g has no downspring or bobweight.
+    pub fn new(
+        aircraft: &str,
+        condition: &str,
+        source: Option<&str>,
+        models: &Models,
+        flight: &Flight,
+    ) -> Self {
+        let Models { fixed, free, damping } = models;
+        let xcg = flight
+            .x_cg_mac
+            .ok_or_else(|| "needs the cg: give --cg X or the condition's xcg".to_string());
+        let cn = flight.normal_force_coefficient;
+        let weight = flight.weight_n;
+        let fx_cg = both(fixed, &xcg);
+        let fr_cg = both(free, &xcg);
         let bias = StickForceBias::default();
         let pull_up = Manoeuvre::PullUp;
-        let xm_fix = both(&fixed, &damping)
+        let xm_fix = both(fixed, damping)
             .map(|(f, d)| manoeuvre::manoeuvre_point_fixed_mac(&f, &d, pull_up));
-        let xm_free = both(&free, &damping)
-            .map(|(f, d)| manoeuvre::manoeuvre_point_free_mac(&f, &d, pull_up));
+        let xm_free =
+            both(free, damping).map(|(f, d)| manoeuvre::manoeuvre_point_free_mac(&f, &d, pull_up));
         let equilibrium = fx_cg.clone().map(|(f, x)| Equilibrium::solve(&f.wing, &f.tail, x, cn));
         let values = vec![
             value(
@@ -300,7 +300,7 @@ impl StaticsReport {
                 "stick displacement per g dδe/dn (pull-up)",
                 "rad",
                 "−(CN/Cmδ)[(xcg − xn,fix)/c̄ + Cmq/(2μc)] (delft-notes §4.3 [D])",
-                both(&fx_cg, &damping)
+                both(&fx_cg, damping)
                     .map(|((f, x), d)| manoeuvre::elevator_per_g(&f, x, cn, &d, pull_up)),
             ),
             value(
@@ -309,7 +309,7 @@ impl StaticsReport {
                 "stick force per g dFe/dn (pull-up, push positive)",
                 "N",
                 "statics::manoeuvre::stick_force_per_g (derived [D]), no bobweight",
-                both(&fr_cg, &damping).map(|((f, x), d)| {
+                both(&fr_cg, damping).map(|((f, x), d)| {
                     manoeuvre::stick_force_per_g(&f, x, weight, &d, pull_up, &bias)
                 }),
             ),
@@ -327,14 +327,14 @@ impl StaticsReport {
                 "tail load Lh = CNh (Vh/V)² ½ρV² Sh (up positive)",
                 "N",
                 "notes ch. 5 equilibrium at the condition's ½ρV²",
-                both(&fixed, &equilibrium)
-                    .map(|(f, e)| e.tail_load_n(&f.wing, &f.tail, c.dynamic_pressure_pa())),
+                both(fixed, &equilibrium)
+                    .map(|(f, e)| e.tail_load_n(&f.wing, &f.tail, flight.dynamic_pressure_pa)),
             ),
         ];
         Self {
             aircraft: aircraft.to_owned(),
-            condition: c.name.clone(),
-            source: statics.source.clone(),
+            condition: condition.to_owned(),
+            source: source.map(str::to_owned),
             values,
         }
     }
@@ -342,45 +342,5 @@ impl StaticsReport {
     /// The value of `key` (one of [`StaticsReport::KEYS`]), if the report has it.
     pub fn get(&self, key: &str) -> Option<&StaticsValue> {
         self.values.iter().find(|v| v.key == key)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The report of the illustrative tailplane aircraft at its condition.
-    fn report() -> StaticsReport {
-        let a = crate::aircraft::database::builtin("illustrative-tailplane")
-            .expect("a built-in aircraft");
-        let statics = a.statics.as_ref().expect("it has a [statics] section");
-        StaticsReport::new(&a.name, &a.conditions[0], statics)
-    }
-
-    #[test]
-    fn the_values_are_in_the_order_of_the_keys_and_serialize_by_key() {
-        let r = report();
-        let keys: Vec<_> = r.values.iter().map(|v| v.key).collect();
-        assert_eq!(keys, StaticsReport::KEYS);
-        let json = serde_json::to_value(&r).expect("the report serializes");
-        let object = json["values"].as_object().expect("values by key");
-        assert_eq!(object.len(), StaticsReport::KEYS.len());
-        let xn = r.get("xn_fix_mac").and_then(|v| v.value).expect("a neutral point");
-        assert_eq!(json["values"]["xn_fix_mac"]["value"].as_f64(), Some(xn));
-        assert_eq!(json["values"]["xn_fix_mac"]["symbol"].as_str(), Some("xn,fix/c̄"));
-        assert!(json["values"]["xn_fix_mac"].get("key").is_none());
-    }
-
-    /// The tail load is the equilibrium's tail normal force times (Vh/V)² ½ρV² Sh, and the
-    /// report's margins are differences of its own points.
-    #[test]
-    fn the_report_is_consistent_with_its_models() {
-        let r = report();
-        let v = |k: &str| r.get(k).and_then(|v| v.value).unwrap_or_else(|| panic!("{k}"));
-        assert!((v("static_margin_fix") - (v("xn_fix_mac") - v("xcg_mac"))).abs() < 1e-15);
-        assert!((v("manoeuvre_margin_free") - (v("xm_free_mac") - v("xcg_mac"))).abs() < 1e-15);
-        assert!((v("manoeuvre_gap_mac") - (v("xm_fix_mac") - v("xn_fix_mac"))).abs() < 1e-15);
-        assert!((v("Cma") - v("CNa") * (v("xcg_mac") - v("xn_fix_mac"))).abs() < 1e-12);
-        assert!((v("dde_da") - -v("Cma") / v("Cmde")).abs() < 1e-12);
     }
 }
