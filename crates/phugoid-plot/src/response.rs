@@ -35,6 +35,10 @@ pub struct Panel {
     pub label: String,
     /// Draw the values converted from rad (rad/s) to deg (deg/s).
     pub in_degrees: bool,
+    /// The y range includes zero: the values are changes from the steady condition (a
+    /// response); `false` for absolute values (a 6-DOF run's altitude), whose range is the
+    /// data's own.
+    pub from_zero: bool,
 }
 
 impl Panel {
@@ -48,6 +52,7 @@ impl Panel {
                 channel: channel.name,
                 label: format!("{} [{unit}]", channel.symbol),
                 in_degrees: true,
+                from_zero: true,
             }
         } else {
             let unit = if channel.unit == "g" { "-" } else { channel.unit };
@@ -55,8 +60,14 @@ impl Panel {
                 channel: channel.name,
                 label: format!("{} [{unit}]", channel.symbol),
                 in_degrees: false,
+                from_zero: true,
             }
         }
+    }
+
+    /// The same panel for absolute values: the y range is the data's, zero not forced in.
+    pub fn absolute(self) -> Self {
+        Self { from_zero: false, ..self }
     }
 }
 
@@ -186,7 +197,7 @@ impl ResponseFigure<'_> {
             // Fill the first column top to bottom, then the second.
             let (row, col) = (i % rows, i / rows);
             let area = &cells[row * columns + col];
-            let (lo, hi) = padded_range(values.iter());
+            let (lo, hi) = padded_range(values.iter(), panel.from_zero);
             let mut chart = ChartBuilder::on(area)
                 .margin_top(6)
                 .margin_bottom(4)
@@ -324,11 +335,13 @@ impl PeakDecimation {
     }
 }
 
-/// The y range of a panel, zero included (every quantity is a change from the steady
-/// condition), with 8 % headroom; an all-zero series gets the band ±1.
-fn padded_range(values: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
-    let lo = values.clone().fold(0.0, f64::min);
-    let hi = values.fold(0.0, f64::max);
+/// The y range of a panel with 8 % headroom, zero included when `from_zero` (a change from
+/// the steady condition); a constant series gets the band ±10 % of its value (±1 at zero).
+fn padded_range(values: impl Iterator<Item = f64> + Clone, from_zero: bool) -> (f64, f64) {
+    let start = |x: f64| if from_zero { x } else { f64::NAN };
+    let first = values.clone().find(|x| x.is_finite()).unwrap_or(0.0);
+    let lo = values.clone().fold(start(0.0), f64::min).min(first);
+    let hi = values.fold(start(0.0), f64::max).max(first);
     let span = hi - lo;
     if span <= 1e-12 * lo.abs().max(hi.abs()).max(1e-300) {
         let pad = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
@@ -379,6 +392,19 @@ fn thin(t: &[f64], v: impl Fn(usize) -> f64, max_points: usize) -> Vec<(f64, f64
 mod tests {
     use super::*;
     use std::path::PathBuf;
+
+    /// A response panel's range reaches zero; an absolute one's is the data's, 8 % headroom of
+    /// the span either way (2000 to 2050 m: 1996 to 2054 m, not −164 to 2214 m).
+    #[test]
+    fn absolute_panels_span_their_data_and_response_panels_reach_zero() {
+        let h = [2000.0, 2050.0, 2025.0];
+        let (lo, hi) = padded_range(h.iter().copied(), false);
+        assert!((lo - 1996.0).abs() < 1e-9 && (hi - 2054.0).abs() < 1e-9, "{lo} {hi}");
+        let (lo, hi) = padded_range(h.iter().copied(), true);
+        assert!((lo + 164.0).abs() < 1e-9 && (hi - 2214.0).abs() < 1e-9, "{lo} {hi}");
+        assert_eq!(padded_range([3.0, 3.0].into_iter(), false), (2.7, 3.3));
+        assert_eq!(padded_range([0.0].into_iter(), true), (-1.0, 1.0));
+    }
 
     const NAMES: [&str; 8] =
         ["x0_rad", "x1_rad", "x2_rad", "x3_rad", "x4_rad", "x5_rad", "x6_rad", "x7_rad"];

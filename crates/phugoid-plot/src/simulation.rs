@@ -25,13 +25,14 @@ pub const CHANNELS: [&str; 10] = [
 ];
 
 /// The panels of the [`CHANNELS`] that `history` has, in the history's channel order, angles
-/// and rates in degrees.
+/// and rates in degrees, each y axis over the values' own range (absolute values: an
+/// altitude of 2000 m ± 50 m fills its panel).
 pub fn panels(history: &TimeHistory) -> Vec<Panel> {
     history
         .channels()
         .iter()
         .filter(|c| CHANNELS.contains(&c.name))
-        .map(|c| Panel::new(c, true))
+        .map(|c| Panel::new(c, true).absolute())
         .collect()
 }
 
