@@ -847,6 +847,36 @@ mod tests {
     }
 
     #[test]
+    fn field_of_reaches_the_field_of_each_key() {
+        // Every key of both tables: the reached field is the one `value` reads, and writing
+        // through it changes that key alone.
+        let c = cruise();
+        let s = *c.symmetric.unwrap().derivatives();
+        for (key, x) in s.key_values() {
+            let field = SymmetricDerivatives::field_of(key).unwrap();
+            let mut d = s;
+            assert_eq!(*field(&mut d), x, "{key}");
+            *field(&mut d) = 1234.5;
+            for (k, y) in d.key_values() {
+                assert_eq!(y, if k == key { 1234.5 } else { s.value(k).unwrap() }, "{key}: {k}");
+            }
+        }
+        let a = c.asymmetric.unwrap();
+        for (key, x) in a.key_values() {
+            let field = AsymmetricData::field_of(key).unwrap();
+            let mut d = a;
+            assert_eq!(*field(&mut d), x, "{key}");
+            *field(&mut d) = -6.5;
+            for (k, y) in d.key_values() {
+                assert_eq!(y, if k == key { -6.5 } else { a.value(k).unwrap() }, "{key}: {k}");
+            }
+        }
+        assert!(SymmetricDerivatives::field_of("Cnb").is_none());
+        assert!(AsymmetricData::field_of("Cma").is_none());
+        assert!(SymmetricDerivatives::field_of("m").is_none());
+    }
+
+    #[test]
     fn derived_quantities_ignore_the_printed_values() {
         let c = cruise();
         let d = c.derived_quantities();

@@ -219,6 +219,21 @@ macro_rules! aircraft_table {
                 [ $( ($skey, self.$sfield) ),* ].into_iter()
             }
 
+            /// The field of the file key `key` (e.g. `Cma`) as a function to reach it, if it is
+            /// one of this struct's: the key is looked up once, not per use (a sweep that sets
+            /// one derivative in each of 10⁵ copies).
+            pub fn field_of(key: &str) -> Option<fn(&mut Self) -> &mut f64> {
+                match key {
+                    $( $skey => {
+                        fn field(d: &mut SymmetricDerivatives) -> &mut f64 {
+                            &mut d.$sfield
+                        }
+                        Some(field)
+                    } )*
+                    _ => None,
+                }
+            }
+
             /// The derivatives from a value per file key (`value("CXu")`, ...): a key that
             /// `value` gives no number for takes the format's default of zero when it has
             /// one (e.g. `CXq`), and is otherwise [`ConditionError::Missing`].
@@ -242,6 +257,20 @@ macro_rules! aircraft_table {
             /// Every value with its file key, in the order of the format.
             pub fn key_values(&self) -> impl Iterator<Item = (&'static str, f64)> {
                 [ $( ($akey, self.$afield) ),* ].into_iter()
+            }
+
+            /// The field of the file key `key` (e.g. `Cnb`) as a function to reach it, if it is
+            /// one of this struct's: the key is looked up once, not per use.
+            pub fn field_of(key: &str) -> Option<fn(&mut Self) -> &mut f64> {
+                match key {
+                    $( $akey => {
+                        fn field(d: &mut AsymmetricData) -> &mut f64 {
+                            &mut d.$afield
+                        }
+                        Some(field)
+                    } )*
+                    _ => None,
+                }
             }
 
             /// The data from a value per file key (`value("Cnb")`, ...): a key that `value`
