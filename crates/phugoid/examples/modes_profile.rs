@@ -4,9 +4,9 @@
 //!
 //! Usage: `cargo build --release -p phugoid --example modes_profile` then
 //! `valgrind --tool=callgrind target/release/examples/modes_profile PART [N]`, PART one of
-//! `full` (condition_modes), `linear` (both linear models), `eigenpairs` (`EigenDecomposition::new(..).eigenpairs(..)`, symmetric),
-//! `eigenvalues` (`Spectrum::new`, symmetric), or `sweep_eigenpairs` / `sweep_full` (`EigenDecomposition` of the
-//! dimensional A, resp. condition_modes, over the first 1000 conditions of the peer sweep, cycled). Divide the
+//! `full` (condition_modes), `summary` (condition_summary), `linear` (both linear models), `eigenpairs` (`EigenDecomposition::new(..).eigenpairs(..)`, symmetric),
+//! `eigenvalues` (`Spectrum::new`, symmetric), or `sweep_eigenpairs` / `sweep_full` / `sweep_summary` (`EigenDecomposition` of the
+//! dimensional A, resp. condition_modes or condition_summary, over the first 1000 conditions of the peer sweep, cycled). Divide the
 //! instruction count by N (default 10,000).
 
 use phugoid::aircraft::database;
@@ -35,11 +35,19 @@ fn main() {
             }
             "sweep_full" => {
                 let m = modes::condition_modes(&conditions[k % 1000]).unwrap();
-                m.symmetric.unwrap().modes.len() as f64
+                modes_sink(&m)
+            }
+            "sweep_summary" => {
+                let m = modes::condition_summary(&conditions[k % 1000]).unwrap();
+                summary_sink(&m)
+            }
+            "summary" => {
+                let m = modes::condition_summary(black_box(&cruise)).unwrap();
+                summary_sink(&m)
             }
             "full" => {
                 let m = modes::condition_modes(black_box(&cruise)).unwrap();
-                m.symmetric.unwrap().modes.len() as f64
+                modes_sink(&m)
             }
             "linear" => {
                 let c = black_box(&cruise);
@@ -56,4 +64,22 @@ fn main() {
         };
     }
     black_box(sink);
+}
+
+/// What a sweep row reads of `condition_modes`: every mode's first eigenvalue and period.
+fn modes_sink(m: &modes::ConditionModes) -> f64 {
+    let motions = m.symmetric.iter().chain(&m.asymmetric);
+    motions
+        .flat_map(|s| &s.modes)
+        .map(|mode| mode.eigenvalues[0].re + mode.characteristics.period_s.unwrap_or(0.0))
+        .sum()
+}
+
+/// The same of `condition_summary`.
+fn summary_sink(m: &modes::ConditionSummary) -> f64 {
+    let motions = m.symmetric.iter().chain(&m.asymmetric);
+    motions
+        .flat_map(|s| s.groups().iter().map(move |g| (s, g)))
+        .map(|(s, g)| s.eigenvalues_of(g)[0].re + s.characteristics(g).period_s.unwrap_or(0.0))
+        .sum()
 }

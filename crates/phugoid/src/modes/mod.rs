@@ -23,6 +23,7 @@
 //! | [`stability`] | the quartic of a condition with its Routh test and a plain-words verdict |
 //! | [`approximations`] | the approximate solutions of §10-4 and §11-5 |
 //! | [`stability_diagram`] | the E = 0 and R = 0 boundaries in the Clβ–Cnβ plane (§11-4) |
+//! | [`summary`] | [`condition_modes`] without the eigenvectors, held inline: the row of a parameter sweep |
 //!
 //! ```
 //! # use phugoid::aircraft::database;
@@ -43,6 +44,7 @@ pub mod polynomial;
 pub mod routh;
 pub mod stability;
 pub mod stability_diagram;
+pub mod summary;
 
 pub use analysis::{Analysis, AnalysisNote, ComparedApproximation, MotionAnalysis, analyse};
 pub use characteristics::Characteristics;
@@ -50,6 +52,7 @@ pub use eigen::{C64, EigenError, Eigenpair};
 pub use identify::{Ambiguity, AmbiguityReason, ModeName};
 pub use polynomial::{Coefficient, Motion};
 pub use stability::StabilityVerdict;
+pub use summary::{ConditionSummary, MotionSummary, condition_summary};
 
 use crate::aircraft::Condition;
 use crate::linear::{self, AsymmetricModel, LinearError, SymmetricModel};

@@ -1,0 +1,216 @@
+//! The eigenmotions of a condition as a parameter sweep tabulates them: per motion the four
+//! eigenvalues λ = ξ + jη (1/s) and the named modes with their characteristics (P, ζ, ω0, T½,
+//! T₂, τ, …), held inline, without the eigenvectors.
+//!
+//! [`condition_summary`] runs the same steps as [`super::condition_modes`] (the linear models'
+//! A_nd, [`super::eigen::EigenDecomposition::new`], [`super::identify`],
+//! [`super::characteristics::of_roots`]) and gives the same numbers; it only keeps less. A
+//! [`super::ConditionModes`] holds every eigenpair (λ, λc or λb, and the eigenvector) and a
+//! `Vec` of modes per motion, about 1 kB moved and two allocations per condition; a
+//! [`ConditionSummary`] allocates nothing (unless identification has an ambiguity to explain)
+//! and is what a sweep over 10⁵ conditions (`phugoid.modes_batch`) needs per row.
+
+use super::characteristics::{self, Characteristics};
+use super::identify::{self, Ambiguity, ModeName, NamedGroup};
+use super::{C64, ModeRoots, ModesError, Motion, eigen};
+use crate::aircraft::Condition;
+use crate::linear;
+use nalgebra::Matrix4;
+
+/// The eigenvalues and named modes of one motion of a condition, without eigenvectors and
+/// without the characteristics, which [`MotionSummary::characteristics`] computes on demand
+/// (see the [module documentation](self)). The groups are those of
+/// [`super::MotionModes::modes`], in the same order, as indices into
+/// [`MotionSummary::eigenvalues`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionSummary {
+    /// Which motion.
+    pub motion: Motion,
+    /// The time scale l/V, s (c̄/V or b/V): λc or λb = λ · l/V.
+    pub time_scale_s: f64,
+    /// All four eigenvalues λ of the state matrix, 1/s, in the order of
+    /// [`super::MotionModes::eigenpairs`].
+    pub eigenvalues: [C64; 4],
+    groups: [NamedGroup; 4],
+    len: u8,
+    /// Why some eigenvalues could not be named; `None` when all were.
+    pub ambiguity: Option<Ambiguity>,
+}
+
+impl MotionSummary {
+    /// The named groups (a mode's name and the indices of its eigenvalues), in the notes'
+    /// order; [`ModeName::Unidentified`] groups last.
+    pub fn groups(&self) -> &[NamedGroup] {
+        &self.groups[..self.len as usize]
+    }
+
+    /// The group of that name, if identified.
+    pub fn group(&self, name: ModeName) -> Option<&NamedGroup> {
+        self.groups().iter().find(|g| g.name == name)
+    }
+
+    /// The eigenvalues λ of `group`, 1/s ([`super::Mode::eigenvalues`]).
+    pub fn eigenvalues_of(&self, group: &NamedGroup) -> ModeRoots<C64> {
+        group.indices.map(|i| self.eigenvalues[i])
+    }
+
+    /// The characteristics of `group` from its eigenvalues in 1/s
+    /// ([`characteristics::of_roots`], as [`super::Mode::characteristics`]).
+    pub fn characteristics(&self, group: &NamedGroup) -> Characteristics {
+        characteristics::of_roots(&self.eigenvalues_of(group))
+    }
+}
+
+/// The summaries of both motions of a condition; a motion whose derivatives the condition lacks
+/// is `None`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionSummary {
+    /// Symmetric motion (short period, phugoid), if the condition has its derivatives.
+    pub symmetric: Option<MotionSummary>,
+    /// Asymmetric motion (aperiodic roll, Dutch roll, spiral), if the condition has its
+    /// derivatives.
+    pub asymmetric: Option<MotionSummary>,
+}
+
+/// Decompose, identify and characterise one motion from its A_nd, keeping the summary.
+#[inline]
+fn motion_summary(
+    motion: Motion,
+    a_nd: &Matrix4<f64>,
+    time_scale_s: f64,
+) -> Result<MotionSummary, ModesError> {
+    let eigenpairs = eigen::EigenDecomposition::new(a_nd)
+        .map_err(|source| ModesError::Eigen { motion, source })?
+        .eigenpairs(time_scale_s);
+    let (groups, ambiguity) = match motion {
+        Motion::Symmetric => identify::symmetric_groups(&eigenpairs),
+        Motion::Asymmetric => identify::asymmetric_groups(&eigenpairs),
+    };
+    let mut out = MotionSummary {
+        motion,
+        time_scale_s,
+        eigenvalues: eigenpairs.map(|e| e.lambda),
+        groups: [NamedGroup { name: ModeName::Unidentified, indices: ModeRoots::default() }; 4],
+        len: 0,
+        ambiguity,
+    };
+    for (slot, g) in out.groups.iter_mut().zip(groups.iter()) {
+        *slot = g;
+    }
+    out.len = groups.len() as u8;
+    Ok(out)
+}
+
+/// Both motions of `condition` as [`super::condition_modes`] computes them (linear models,
+/// eigen-decomposition, identification, characteristics), kept without eigenvectors: the row of
+/// a parameter sweep. The errors are those of [`super::condition_modes`].
+pub fn condition_summary(condition: &Condition) -> Result<ConditionSummary, ModesError> {
+    let symmetric = match condition.symmetric {
+        Some(_) => {
+            let (_, nd) = linear::symmetric::symmetric_nondimensional(condition)?;
+            Some(motion_summary(Motion::Symmetric, &nd.a, condition.chord_time_s())?)
+        }
+        None => None,
+    };
+    let asymmetric = match condition.asymmetric {
+        Some(_) => {
+            let (_, nd) = linear::asymmetric::asymmetric_nondimensional(condition)?;
+            Some(motion_summary(Motion::Asymmetric, &nd.a, condition.span_time_s())?)
+        }
+        None => None,
+    };
+    Ok(ConditionSummary { symmetric, asymmetric })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aircraft::database;
+    use crate::modes::{MotionModes, condition_modes};
+
+    /// A summary must hold exactly the numbers of the full route: every λ in 1/s, the groups
+    /// with their names and indices, each mode's eigenvalues and characteristics (computed from
+    /// the same roots by the same function, so equal to the last bit), and the ambiguity.
+    fn assert_same(full: &MotionModes, summary: &MotionSummary) {
+        assert_eq!(summary.motion, full.motion);
+        assert_eq!(summary.time_scale_s, full.time_scale_s);
+        assert_eq!(summary.eigenvalues, full.eigenpairs.map(|e| e.lambda));
+        assert_eq!(summary.groups().len(), full.modes.len());
+        for (g, mode) in summary.groups().iter().zip(&full.modes) {
+            assert_eq!((g.name, g.indices), (mode.name, mode.indices));
+            assert_eq!(summary.eigenvalues_of(g), mode.eigenvalues);
+            assert_eq!(summary.characteristics(g), mode.characteristics);
+            if g.name != ModeName::Unidentified {
+                assert_eq!(summary.group(g.name), Some(g));
+            }
+        }
+        assert_eq!(summary.ambiguity, full.ambiguity);
+    }
+
+    fn check(condition: &Condition) {
+        match (condition_modes(condition), condition_summary(condition)) {
+            (Ok(full), Ok(summary)) => {
+                for (f, s) in
+                    [(&full.symmetric, &summary.symmetric), (&full.asymmetric, &summary.asymmetric)]
+                {
+                    assert_eq!(f.is_some(), s.is_some(), "{}", condition.name);
+                    if let (Some(f), Some(s)) = (f, s) {
+                        assert_same(f, s);
+                    }
+                }
+            }
+            (Err(a), Err(b)) => assert_eq!(a, b),
+            (a, b) => panic!("{}: condition_modes {a:?}, condition_summary {b:?}", condition.name),
+        }
+    }
+
+    #[test]
+    fn the_summary_holds_the_numbers_of_condition_modes() {
+        // Every built-in condition (some with one motion only), and a mass × cg sweep of the
+        // Ce500 cruise as the Python batch runs it (μc, μb, CL re-derived; Cmα moved by the cg).
+        let mut count = 0;
+        for name in database::names() {
+            for c in &database::builtin(name).unwrap().conditions {
+                check(c);
+                count += 1;
+            }
+        }
+        assert!(count >= 8, "{count} built-in conditions");
+        let cruise = database::builtin("citation-500").unwrap().conditions[0].clone();
+        for mass in [2000.0, 3500.0, 4547.8, 6500.0, 12_000.0] {
+            for dx in [-0.3, -0.1, 0.0, 0.1, 0.25] {
+                let mut c =
+                    cruise.to_builder().mass_kg(mass).without_given_values().build().unwrap();
+                let s = c.symmetric.as_mut().unwrap();
+                s.cm_alpha += -s.cz_alpha * dx;
+                check(&c);
+            }
+        }
+        // An ambiguity (a static directional divergence, Cnβ < 0: two real sideslip roots, one
+        // right of zero, left unnamed with a reason) and a symmetric-only condition.
+        let mut diverging = cruise.clone();
+        diverging.asymmetric.as_mut().unwrap().cn_beta = -0.1;
+        let full = condition_modes(&diverging).unwrap();
+        assert!(full.asymmetric.as_ref().unwrap().ambiguity.is_some(), "{full:?}");
+        check(&diverging);
+        let symmetric_only = cruise.to_builder().asymmetric(None).build().unwrap();
+        assert!(condition_summary(&symmetric_only).unwrap().asymmetric.is_none());
+        check(&symmetric_only);
+    }
+
+    #[test]
+    fn the_summary_names_the_ce500_modes_as_the_notes() {
+        // validation/delft-ce500: the cruise's short period λc = −0.0391608 ± 0.0379406j and
+        // spiral λb = +0.0170318 (unstable), here from the summary's λ in 1/s times l/V.
+        let cruise = database::builtin("citation-500").unwrap().conditions[0].clone();
+        let s = condition_summary(&cruise).unwrap();
+        let sym = s.symmetric.as_ref().unwrap();
+        let sp = sym.group(ModeName::ShortPeriod).unwrap();
+        let l = sym.eigenvalues_of(sp)[0] * sym.time_scale_s;
+        assert!((l - C64::new(-0.0391608, 0.0379406)).norm() < 1e-6, "{l}");
+        let asym = s.asymmetric.as_ref().unwrap();
+        let spiral = asym.group(ModeName::Spiral).unwrap();
+        assert!((asym.eigenvalues_of(spiral)[0].re * asym.time_scale_s - 0.0170318).abs() < 1e-6);
+        assert!(!asym.characteristics(spiral).stable);
+    }
+}
