@@ -285,9 +285,8 @@ impl Ellipsoid {
             (s * r, c * r)
         };
         // Bowring's λ from β, as a direction (tan λ), not yet unit.
-        let toward_latitude = |(sb, cb): (f64, f64)| {
-            (z + ep2 * b * sb * sb * sb, p - e2 * a * cb * cb * cb)
-        };
+        let toward_latitude =
+            |(sb, cb): (f64, f64)| (z + ep2 * b * sb * sb * sb, p - e2 * a * cb * cb * cb);
         let (tl_s, tl_c) = toward_latitude(unit(z * a, p * b));
         let (sl, cl) = {
             let (s, c) = toward_latitude(unit(b * tl_s, a * tl_c));
