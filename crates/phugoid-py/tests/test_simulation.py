@@ -30,7 +30,9 @@ def test_case6_against_nasa_sim04_every_row():
     assert np.abs(run["feVelocity_ft_s_Z"] - ref["feVelocity_ft_s_Z"]).max() < 1e-2
     assert np.abs(run["feVelocity_ft_s_Y"] - ref["feVelocity_ft_s_Y"]).max() < 1e-3
     assert run.units["altitudeMsl_ft"] == "ft"
-    assert run.steps == 3000 and run.rate_evaluations == 4 * 3000
+    # RK4: four evaluations a step, less one per output but the last (its evaluation is the
+    # next step's k1, crates/phugoid/src/dynamics/simulate.rs).
+    assert run.steps == 3000 and run.rate_evaluations == 4 * 3000 - (301 - 1)
 
 
 def test_si_columns_and_pandas():
