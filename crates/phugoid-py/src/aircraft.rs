@@ -171,6 +171,129 @@ pub fn apply(base: &Condition, fields: &[(Field, f64)]) -> Result<Condition, Con
     b.build()
 }
 
+/// Where a [`Sweep`] puts one value of a row: a builder setter, or a field of one of the
+/// derivative tables (looked up by key once per batch, not per row).
+#[derive(Clone, Copy)]
+enum Target {
+    /// A primary value of the condition, set on the builder.
+    Builder(Field),
+    /// A field of the base's [`SymmetricDerivatives`].
+    Symmetric(fn(&mut SymmetricDerivatives) -> &mut f64),
+    /// A field of the base's [`AsymmetricData`].
+    Asymmetric(fn(&mut AsymmetricData) -> &mut f64),
+}
+
+/// [`apply`] with the fields resolved once for many rows over one base condition (the batch
+/// API, `phugoid.modes_batch` over a structured array): the base's builder (with its printed
+/// values dropped when a field changes the steady flight) is prepared once, and each row sets
+/// its values on a copy of it and on copies of the base's derivative tables, then builds. The
+/// result, condition or error, is the one [`apply`] gives for the same fields and values:
+/// a table's key is checked finite in the format's order as `from_values` checks it, before
+/// the builder validates the rest.
+pub struct Sweep {
+    builder: phugoid::aircraft::ConditionBuilder,
+    targets: Vec<Target>,
+    symmetric: Option<Option<SymmetricDerivatives>>,
+    asymmetric: Option<Option<AsymmetricData>>,
+}
+
+impl Sweep {
+    /// The sweep over `base` setting `fields`, in order, in every row.
+    pub fn new(base: &Condition, fields: &[Field]) -> Sweep {
+        let mut builder = base.to_builder();
+        if fields.iter().any(|f| f.changes_steady_flight()) {
+            if base.density_source() == DensitySource::FromMuC {
+                // As in `apply`: the density came from the printed μc, keep it as given.
+                builder = builder.density_kg_m3(base.density_kg_m3());
+            }
+            builder = builder.without_given_values();
+        }
+        let targets: Vec<Target> = fields
+            .iter()
+            .map(|&f| match f {
+                Field::Symmetric(k) => Target::Symmetric(
+                    SymmetricDerivatives::field_of(k).expect("a resolved symmetric key"),
+                ),
+                Field::Asymmetric(k) => Target::Asymmetric(
+                    AsymmetricData::field_of(k).expect("a resolved asymmetric key"),
+                ),
+                f => Target::Builder(f),
+            })
+            .collect();
+        let has_symmetric = targets.iter().any(|t| matches!(t, Target::Symmetric(_)));
+        let has_asymmetric = targets.iter().any(|t| matches!(t, Target::Asymmetric(_)));
+        Sweep {
+            builder,
+            targets,
+            symmetric: has_symmetric.then(|| base.symmetric.map(|s| *s.derivatives())),
+            asymmetric: has_asymmetric.then_some(base.asymmetric),
+        }
+    }
+
+    /// The condition of one row: `values[j]` for the j-th field of [`Sweep::new`].
+    pub fn condition(
+        &self,
+        values: impl Iterator<Item = f64>,
+    ) -> Result<Condition, ConditionError> {
+        let mut b = self.builder.clone();
+        let mut symmetric = self.symmetric.flatten();
+        let mut asymmetric = self.asymmetric.flatten();
+        for (target, v) in self.targets.iter().zip(values) {
+            match *target {
+                Target::Builder(f) => b = set(b, f, v),
+                Target::Symmetric(field) => {
+                    if let Some(d) = symmetric.as_mut() {
+                        *field(d) = v;
+                    }
+                }
+                Target::Asymmetric(field) => {
+                    if let Some(d) = asymmetric.as_mut() {
+                        *field(d) = v;
+                    }
+                }
+            }
+        }
+        if self.symmetric.is_some() {
+            let Some(d) = symmetric else {
+                return Err(ConditionError::Missing { key: "symmetric" });
+            };
+            if let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
+                return Err(ConditionError::NotFinite { key, value });
+            }
+            b = b.symmetric(d);
+        }
+        if self.asymmetric.is_some() {
+            let Some(d) = asymmetric else {
+                return Err(ConditionError::Missing { key: "asymmetric" });
+            };
+            if let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
+                return Err(ConditionError::NotFinite { key, value });
+            }
+            b = b.asymmetric(d);
+        }
+        b.build()
+    }
+}
+
+/// `b` with the primary value `f` set to `v` (a table field is not a builder setter).
+fn set(
+    b: phugoid::aircraft::ConditionBuilder,
+    f: Field,
+    v: f64,
+) -> phugoid::aircraft::ConditionBuilder {
+    match f {
+        Field::Airspeed => b.airspeed_m_s(v),
+        Field::Mass => b.mass_kg(v),
+        Field::Density => b.density_kg_m3(v),
+        Field::Altitude => b.altitude_m(v),
+        Field::Theta0 => b.theta0_rad(v),
+        Field::Alpha0 => b.alpha0_rad(v),
+        Field::Xcg => b.x_cg(v),
+        Field::Xref => b.x_ref(v),
+        Field::Symmetric(_) | Field::Asymmetric(_) => b,
+    }
+}
+
 /// An aircraft: its name, source, geometry and flight conditions.
 ///
 /// Made by :meth:`Aircraft.builtin`, :meth:`Aircraft.from_file` or

@@ -1,14 +1,15 @@
 //! The eigenmotions: [`phugoid::modes::analyse`] of one condition (as the JSON of its
 //! `Serialize`, which the Python side turns into `Mode` objects with numpy eigenvalues), and
-//! [`phugoid::modes::condition_modes`] over a batch of conditions on all cores with the GIL
-//! released, as numpy arrays.
+//! [`phugoid::modes::condition_summary`] (the numbers of [`phugoid::modes::condition_modes`]
+//! without the eigenvectors) over a batch of conditions on all cores with the GIL released,
+//! written straight into the numpy arrays' buffers.
 
-use crate::aircraft::{Field, PyCondition, apply};
+use crate::aircraft::{Field, PyCondition, Sweep};
 use crate::errors::value_error;
 use nalgebra::Complex;
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
 use phugoid::aircraft::Condition;
-use phugoid::modes::{self, C64, Characteristics, ModeName, MotionModes};
+use phugoid::modes::{self, C64, Characteristics, ConditionSummary, ModeName, MotionSummary};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -50,79 +51,115 @@ const QUANTITIES: [Quantity; 6] = [
 
 const NAN_C: C64 = Complex { re: f64::NAN, im: f64::NAN };
 
-/// One condition's results, NaN where a motion, a mode or a value is absent.
-#[derive(Clone, Copy)]
-struct Row {
-    valid: bool,
-    symmetric: [C64; 4],
-    asymmetric: [C64; 4],
-    /// Per mode of [`MODES`]: its roots (the second NaN for a single real root).
-    roots: [[C64; 2]; 5],
-    /// Per mode of [`MODES`], per quantity of [`QUANTITIES`].
-    values: [[f64; 6]; 5],
+/// Rows per task: small enough that two cores share a batch evenly, large enough that the
+/// split costs nothing (a few hundred tasks for 10⁵ rows).
+const BLOCK: usize = 256;
+
+/// The output columns of a batch, allocated once and written in place by the tasks (each row
+/// goes straight from the library's result into the arrays, which then become numpy arrays
+/// without a copy: no per-row intermediate record and no gathering pass).
+struct Columns {
+    valid: Vec<bool>,
+    symmetric: Vec<C64>,
+    asymmetric: Vec<C64>,
+    /// Per mode of [`MODES`]: its roots, two per row (the second NaN for a single real root).
+    roots: Vec<Vec<C64>>,
+    /// Per mode of [`MODES`], per quantity of [`QUANTITIES`]: one value per row.
+    values: Vec<Vec<f64>>,
 }
 
-impl Row {
-    const INVALID: Row = Row {
-        valid: false,
-        symmetric: [NAN_C; 4],
-        asymmetric: [NAN_C; 4],
-        roots: [[NAN_C; 2]; 5],
-        values: [[f64::NAN; 6]; 5],
-    };
+/// The rows `start..start + valid.len()` of [`Columns`], for one task.
+struct Block<'a> {
+    start: usize,
+    valid: &'a mut [bool],
+    symmetric: &'a mut [C64],
+    asymmetric: &'a mut [C64],
+    roots: Vec<&'a mut [C64]>,
+    values: Vec<&'a mut [f64]>,
+}
 
-    fn of(condition: Result<Condition, String>) -> Row {
-        let Ok(c) = condition else { return Row::INVALID };
-        let Ok(m) = modes::condition_modes(&c) else { return Row::INVALID };
-        let mut row = Row { valid: true, ..Row::INVALID };
-        let mut fill = |motion: &MotionModes| {
-            for mode in &motion.modes {
-                let Some(i) = MODES.iter().position(|n| *n == mode.name) else { continue };
-                for (k, z) in mode.eigenvalues.iter().enumerate() {
-                    row.roots[i][k] = *z;
-                }
-                for (q, (_, get)) in QUANTITIES.iter().enumerate() {
-                    row.values[i][q] = get(&mode.characteristics).unwrap_or(f64::NAN);
-                }
-            }
-            motion.eigenpairs.map(|e| e.lambda)
-        };
-        if let Some(s) = &m.symmetric {
-            row.symmetric = fill(s);
+impl Columns {
+    fn new(n: usize) -> Columns {
+        Columns {
+            valid: vec![false; n],
+            symmetric: vec![NAN_C; 4 * n],
+            asymmetric: vec![NAN_C; 4 * n],
+            roots: MODES.iter().map(|_| vec![NAN_C; 2 * n]).collect(),
+            values: (0..MODES.len() * QUANTITIES.len()).map(|_| vec![f64::NAN; n]).collect(),
         }
-        if let Some(a) = &m.asymmetric {
-            row.asymmetric = fill(a);
+    }
+
+    /// The columns cut into blocks of [`BLOCK`] rows.
+    fn blocks(&mut self) -> Vec<Block<'_>> {
+        let mut valid = self.valid.chunks_mut(BLOCK);
+        let mut symmetric = self.symmetric.chunks_mut(4 * BLOCK);
+        let mut asymmetric = self.asymmetric.chunks_mut(4 * BLOCK);
+        let mut roots: Vec<_> = self.roots.iter_mut().map(|c| c.chunks_mut(2 * BLOCK)).collect();
+        let mut values: Vec<_> = self.values.iter_mut().map(|c| c.chunks_mut(BLOCK)).collect();
+        let mut out = Vec::new();
+        let mut start = 0;
+        while let Some(v) = valid.next() {
+            let len = v.len();
+            out.push(Block {
+                start,
+                valid: v,
+                symmetric: symmetric.next().expect("as many blocks as rows"),
+                asymmetric: asymmetric.next().expect("as many blocks as rows"),
+                roots: roots.iter_mut().map(|c| c.next().expect("as many blocks")).collect(),
+                values: values.iter_mut().map(|c| c.next().expect("as many blocks")).collect(),
+            });
+            start += len;
         }
-        row
+        out
     }
 }
 
-/// The rows as a dict of numpy arrays (see `phugoid.modes_batch`). The columns are gathered
-/// with the GIL released in one pass over the rows (each row read once, while it is in cache:
-/// a pass per column re-read the whole batch from memory 38 times), into vectors that become
-/// the arrays without a copy.
-fn arrays<'py>(py: Python<'py>, rows: &[Row]) -> PyResult<Bound<'py, PyDict>> {
-    let n = rows.len();
-    let (valid, symmetric, asymmetric, roots, values) = py.detach(|| {
-        let mut valid = Vec::with_capacity(n);
-        let (mut symmetric, mut asymmetric) =
-            (Vec::with_capacity(4 * n), Vec::with_capacity(4 * n));
-        let mut roots: Vec<Vec<C64>> = MODES.iter().map(|_| Vec::with_capacity(2 * n)).collect();
-        let mut values: Vec<Vec<f64>> =
-            (0..MODES.len() * QUANTITIES.len()).map(|_| Vec::with_capacity(n)).collect();
-        for r in rows {
-            valid.push(r.valid);
-            symmetric.extend(r.symmetric);
-            asymmetric.extend(r.asymmetric);
-            for (i, mode_roots) in roots.iter_mut().enumerate() {
-                mode_roots.extend(r.roots[i]);
+impl Block<'_> {
+    /// Row `start + i` from the modes of its condition; an error leaves the row NaN with
+    /// `valid = False`, as the columns were filled.
+    fn write(&mut self, i: usize, modes: Option<ConditionSummary>) {
+        let Some(m) = modes else { return };
+        self.valid[i] = true;
+        let mut fill = |motion: &MotionSummary, eigenvalues: &mut [C64]| {
+            eigenvalues.copy_from_slice(&motion.eigenvalues);
+            for g in motion.groups() {
+                let Some(k) = MODES.iter().position(|n| *n == g.name) else { continue };
+                let roots = motion.eigenvalues_of(g);
+                let slot = &mut self.roots[k][2 * i..2 * i + 2];
+                slot[1] = NAN_C;
+                slot[..roots.len()].copy_from_slice(&roots);
+                let c = motion.characteristics(g);
+                for (q, (_, get)) in QUANTITIES.iter().enumerate() {
+                    self.values[k * QUANTITIES.len() + q][i] = get(&c).unwrap_or(f64::NAN);
+                }
             }
-            for (k, column) in values.iter_mut().enumerate() {
-                column.push(r.values[k / QUANTITIES.len()][k % QUANTITIES.len()]);
-            }
+        };
+        if let Some(s) = &m.symmetric {
+            fill(s, &mut self.symmetric[4 * i..4 * i + 4]);
         }
-        (valid, symmetric, asymmetric, roots, values)
+        if let Some(a) = &m.asymmetric {
+            fill(a, &mut self.asymmetric[4 * i..4 * i + 4]);
+        }
+    }
+}
+
+/// The modes of rows `0..n`, row k `modes(k)` (`None` for a condition that does not build or
+/// whose modes fail), on all cores with the GIL released, as a dict of numpy arrays (see
+/// `phugoid.modes_batch`).
+fn batch<'py, F>(py: Python<'py>, n: usize, modes: F) -> PyResult<Bound<'py, PyDict>>
+where
+    F: Fn(usize) -> Option<ConditionSummary> + Sync,
+{
+    let columns = py.detach(|| {
+        let mut columns = Columns::new(n);
+        columns.blocks().into_par_iter().for_each(|mut b| {
+            for i in 0..b.valid.len() {
+                b.write(i, modes(b.start + i));
+            }
+        });
+        columns
     });
+    let Columns { valid, symmetric, asymmetric, roots, values } = columns;
     let d = PyDict::new(py);
     d.set_item("valid", PyArray1::from_vec(py, valid))?;
     d.set_item("symmetric_eigenvalues", PyArray1::from_vec(py, symmetric).reshape([n, 4])?)?;
@@ -149,8 +186,7 @@ pub fn modes_batch_conditions<'py>(
     conditions: Vec<PyRef<'py, PyCondition>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let cs: Vec<Condition> = conditions.iter().map(|c| c.condition.clone()).collect();
-    let rows: Vec<Row> = py.detach(|| cs.into_par_iter().map(|c| Row::of(Ok(c))).collect());
-    arrays(py, &rows)
+    batch(py, cs.len(), |k| modes::condition_summary(&cs[k]).ok())
 }
 
 /// The modes of `base` with, for each row k, the fields `names` set to `columns[j][k]`, on
@@ -176,19 +212,9 @@ pub fn modes_batch_fields<'py>(
     if slices.iter().any(|s| s.len() != n) {
         return Err(PyValueError::new_err("every field column must have the same length"));
     }
-    let base = base.condition.clone();
-    let rows: Vec<Row> = py.detach(|| {
-        (0..n)
-            .into_par_iter()
-            .map_init(
-                || Vec::with_capacity(fields.len()),
-                |set, k| {
-                    set.clear();
-                    set.extend(fields.iter().zip(&slices).map(|(f, s)| (*f, s[k])));
-                    Row::of(apply(&base, set).map_err(|e| e.to_string()))
-                },
-            )
-            .collect()
-    });
-    arrays(py, &rows)
+    let sweep = Sweep::new(&base.condition, &fields);
+    batch(py, n, |k| {
+        let condition = sweep.condition(slices.iter().map(|s| s[k])).ok()?;
+        modes::condition_summary(&condition).ok()
+    })
 }

@@ -91,3 +91,76 @@ def test_to_pandas(cruise):
     pytest.importorskip("pandas")
     df = phugoid.modes_batch(grid(), base=cruise).to_pandas()
     assert len(df) == 12 and "phugoid_period_s" in df and "symmetric_eigenvalues[3]" in df
+
+
+def replaced_or_none(base, **fields):
+    try:
+        return base.replace(**fields)
+    except ValueError:
+        return None
+
+
+@pytest.mark.parametrize(
+    "aircraft, condition, columns",
+    [
+        # Primary values and both tables; invalid rows of each kind (a non-finite or negative
+        # value, KX2 KZ2 <= KXZ^2, theta0 past pi/2).
+        (
+            "citation-500",
+            "cruise",
+            {
+                "V": [59.9, 80.0, np.inf, 70.0, 65.0, 59.9],
+                "theta0": [0.0, 0.1, 0.0, 2.0, -0.05, 0.0],
+                "Cma": [-0.43, np.nan, -0.5, -0.6, -0.3, -0.45],
+                "Cnb": [0.1348, 0.2, 0.05, 0.1, 0.16, -0.1],
+                "KXZ": [0.002, 0.01, 0.0, 0.002, 0.2, 0.0],
+                "KY2": [0.98, 1.2, 0.9, 1.0, 0.8, -1.0],
+            },
+        ),
+        # Density from the printed muc (kept as a given density when m changes); the condition
+        # has no asymmetric table, so a row setting Cnb does not build.
+        ("citation-500", "start-2", {"m": [5000.0, 6035.0, 7000.0], "rho": [0.5, 0.9, 1.2]}),
+        ("citation-500", "start-2", {"m": [5000.0, 6035.0], "Cnb": [0.1, 0.2]}),
+        # Altitude and airspeed through their Python names; a condition of another aircraft.
+        (
+            "b747-cr2144",
+            "as-given",
+            {"altitude_m": [0.0, 6000.0, 12192.0, 90000.0], "airspeed_m_s": [120.0, 200.0, 265.0, 250.0]},
+        ),
+        # No derivatives at all: every row builds but has no modes.
+        ("citation-ii", "standard", {"m": [5000.0, 6000.0]}),
+    ],
+)
+def test_fields_equal_replace_row_by_row(aircraft, condition, columns):
+    # The batch over fields prepares the base once and sets each row's values on copies (the
+    # fast route); Condition.replace builds each condition through the library's builder from
+    # the base (the route it replaces): every array must be equal, NaN where replace raises.
+    base = phugoid.Aircraft.builtin(aircraft).condition(condition)
+    cols = {k: np.asarray(v, dtype=float) for k, v in columns.items()}
+    n = len(next(iter(cols.values())))
+    by_fields = phugoid.modes_batch(cols, base=base)
+    rows = [replaced_or_none(base, **{k: float(v[i]) for k, v in cols.items()}) for i in range(n)]
+    built = [r for r in rows if r is not None]
+    by_conditions = phugoid.modes_batch(built) if built else None
+    j = 0
+    for i, r in enumerate(rows):
+        if r is None:
+            assert not by_fields["valid"][i], i
+            assert np.isnan(by_fields["symmetric_eigenvalues"][i]).all()
+            continue
+        for key in by_fields:
+            got, want = by_fields[key][i], by_conditions[key][j]
+            assert np.array_equal(got, want, equal_nan=key != "valid"), (i, key)
+        j += 1
+    assert j == len(built)
+    if aircraft == "citation-500" and condition == "cruise":
+        assert 0 < int(by_fields["valid"].sum()) < n  # both kinds of row were exercised
+
+
+def test_a_field_given_twice_takes_the_last_value(cruise):
+    # "m" and "mass_kg" are one field: as in Condition.replace, the later one wins.
+    b = phugoid.modes_batch({"m": np.array([3000.0]), "mass_kg": np.array([6000.0])}, base=cruise)
+    want = phugoid.modes_batch([cruise.replace(m=6000.0)])
+    assert np.array_equal(b["phugoid_period_s"], want["phugoid_period_s"])
+    other = phugoid.modes_batch([cruise.replace(m=3000.0)])
+    assert not np.array_equal(b["phugoid_period_s"], other["phugoid_period_s"])
