@@ -55,10 +55,15 @@ impl PhysicalRange {
     /// CL, CX0, CZ0, xcg, xref): |x| ≤ 10⁶ (zero allowed).
     pub const SIGNED: Self = Self { key: "", min: 0.0, max: 1e6, unit: "-" };
 
+    /// Whether `value` lies in the range (magnitude for [`Self::SIGNED`]); false for NaN.
+    fn contains(self, value: f64) -> bool {
+        let magnitude = if self.min == 0.0 { value.abs() } else { value };
+        (self.min..=self.max).contains(&magnitude)
+    }
+
     /// `value` for `key` if it lies in the range, else [`ConditionError::OutOfRange`].
     fn check(self, key: &'static str, value: f64) -> Result<f64, ConditionError> {
-        let magnitude = if self.min == 0.0 { value.abs() } else { value };
-        if (self.min..=self.max).contains(&magnitude) {
+        if self.contains(value) {
             Ok(value)
         } else {
             let (min, max) =
@@ -576,7 +581,17 @@ impl ConditionBuilder {
         if let Some(x) = self.given.mu_b {
             positive("mub", x, "-")?;
         }
-        if let Some(s) = &self.symmetric {
+        // The tables' checks below find the first failing value in the format's order. A
+        // table whose every value is within the signed range and whose radii of gyration are
+        // within theirs passes all of them, which one pass without the keys tells (the usual
+        // case, and the cost of a sweep that builds 10⁵ conditions).
+        let k2 = PhysicalRange::RADIUS_OF_GYRATION_SQUARED;
+        let signed = |x: f64| x.abs() <= PhysicalRange::SIGNED.max;
+        if let Some(s) = self
+            .symmetric
+            .as_ref()
+            .filter(|s| !(s.key_values().all(|(_, x)| signed(x)) && k2.contains(s.ky2)))
+        {
             for (key, x) in s.key_values() {
                 finite(key, x)?;
             }
@@ -590,7 +605,9 @@ impl ConditionBuilder {
                 range.check(key, x)?;
             }
         }
-        if let Some(a) = &self.asymmetric {
+        if let Some(a) = self.asymmetric.as_ref().filter(|a| {
+            !(a.key_values().all(|(_, x)| signed(x)) && k2.contains(a.kx2) && k2.contains(a.kz2))
+        }) {
             for (key, x) in a.key_values() {
                 finite(key, x)?;
             }
@@ -604,6 +621,8 @@ impl ConditionBuilder {
                 };
                 range.check(key, x)?;
             }
+        }
+        if let Some(a) = &self.asymmetric {
             let det = a.kx2 * a.kz2 - a.kxz * a.kxz;
             if det <= 0.0 {
                 let what = "KX2*KZ2 - KXZ^2";
@@ -844,6 +863,74 @@ mod tests {
         // The edges themselves are accepted.
         assert!(b().airspeed_m_s(1e-3).build().is_ok());
         assert!(b().airspeed_m_s(1e5).build().is_ok());
+    }
+
+    #[test]
+    fn every_table_value_is_checked_finite_and_in_its_range() {
+        // The rule of `build` for each key of both tables, value by value: non-finite is
+        // NotFinite, beyond ±10⁶ OutOfRange, the edges ±10⁶ accepted; KY², KX², KZ² must be
+        // positive and within 10⁻⁶…10⁶ (with KXZ = 0, so that KX²KZ² > KXZ² holds).
+        let c = cruise();
+        let radius = |k: &str| matches!(k, "KY2" | "KX2" | "KZ2");
+        let cases = |k: &str| -> Vec<(f64, Option<&str>)> {
+            let mut v = vec![
+                (f64::NAN, Some("NotFinite")),
+                (f64::INFINITY, Some("NotFinite")),
+                (f64::NEG_INFINITY, Some("NotFinite")),
+                (2e6, Some("OutOfRange")),
+                (1e6, None),
+            ];
+            if radius(k) {
+                v.extend([(0.0, Some("NotPositive")), (-1.0, Some("NotPositive"))]);
+                v.extend([(1e-7, Some("OutOfRange")), (1e-6, None)]);
+            } else {
+                v.extend([(-2e6, Some("OutOfRange")), (-1e6, None), (0.0, None)]);
+            }
+            if k == "KXZ" {
+                // |KXZ| = 10⁶ is in range but makes KX²KZ² − KXZ² negative (another check).
+                v.retain(|(x, _)| x.abs() != 1e6);
+            }
+            v
+        };
+        let kind = |e: &ConditionError| match e {
+            ConditionError::NotFinite { key, .. } => ("NotFinite", *key),
+            ConditionError::OutOfRange { key, .. } => ("OutOfRange", *key),
+            ConditionError::NotPositive { key, .. } => ("NotPositive", *key),
+            other => panic!("unexpected {other}"),
+        };
+        let s = *c.symmetric.unwrap().derivatives();
+        for (key, _) in s.key_values() {
+            for (x, want) in cases(key) {
+                let mut d = s;
+                *SymmetricDerivatives::field_of(key).unwrap()(&mut d) = x;
+                let got = c.to_builder().symmetric(d).build();
+                match want {
+                    None => assert!(got.is_ok(), "{key} = {x}: {got:?}"),
+                    Some(w) => assert_eq!(kind(&got.unwrap_err()), (w, key), "{key} = {x}"),
+                }
+            }
+        }
+        let a = c.asymmetric.unwrap();
+        for (key, _) in a.key_values() {
+            for (x, want) in cases(key) {
+                let mut d = a;
+                d.kxz = 0.0;
+                *AsymmetricData::field_of(key).unwrap()(&mut d) = x;
+                let got = c.to_builder().asymmetric(d).build();
+                match want {
+                    None => assert!(got.is_ok(), "{key} = {x}: {got:?}"),
+                    Some(w) => assert_eq!(kind(&got.unwrap_err()), (w, key), "{key} = {x}"),
+                }
+            }
+        }
+        // Two bad values: the first in the format's order is named (CXu before Cma).
+        let mut d = s;
+        (d.cm_alpha, d.cx_u) = (f64::NAN, 5e6);
+        let e = c.to_builder().symmetric(d).build().unwrap_err();
+        assert_eq!(kind(&e), ("NotFinite", "Cma"), "finiteness is checked over all first: {e}");
+        d.cm_alpha = -0.4;
+        let e = c.to_builder().symmetric(d).build().unwrap_err();
+        assert_eq!(kind(&e), ("OutOfRange", "CXu"), "{e}");
     }
 
     #[test]
