@@ -195,6 +195,9 @@ pub struct Sweep {
     targets: Vec<Target>,
     symmetric: Option<Option<SymmetricDerivatives>>,
     asymmetric: Option<Option<AsymmetricData>>,
+    /// Every value of the base's tables is finite: a row whose table values are finite then
+    /// needs no scan for the first non-finite key.
+    tables_finite: bool,
 }
 
 impl Sweep {
@@ -222,11 +225,15 @@ impl Sweep {
             .collect();
         let has_symmetric = targets.iter().any(|t| matches!(t, Target::Symmetric(_)));
         let has_asymmetric = targets.iter().any(|t| matches!(t, Target::Asymmetric(_)));
+        let tables_finite =
+            base.symmetric.is_none_or(|s| s.key_values().all(|(_, x)| x.is_finite()))
+                && base.asymmetric.is_none_or(|a| a.key_values().all(|(_, x)| x.is_finite()));
         Sweep {
             builder,
             targets,
             symmetric: has_symmetric.then(|| base.symmetric.map(|s| *s.derivatives())),
             asymmetric: has_asymmetric.then_some(base.asymmetric),
+            tables_finite,
         }
     }
 
@@ -238,7 +245,9 @@ impl Sweep {
         let mut b = self.builder.clone();
         let mut symmetric = self.symmetric.flatten();
         let mut asymmetric = self.asymmetric.flatten();
+        let mut scan = !self.tables_finite;
         for (target, v) in self.targets.iter().zip(values) {
+            scan |= !v.is_finite() && !matches!(target, Target::Builder(_));
             match *target {
                 Target::Builder(f) => b = set(b, f, v),
                 Target::Symmetric(field) => {
@@ -257,7 +266,7 @@ impl Sweep {
             let Some(d) = symmetric else {
                 return Err(ConditionError::Missing { key: "symmetric" });
             };
-            if let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
+            if scan && let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
                 return Err(ConditionError::NotFinite { key, value });
             }
             b = b.symmetric(d);
@@ -266,7 +275,7 @@ impl Sweep {
             let Some(d) = asymmetric else {
                 return Err(ConditionError::Missing { key: "asymmetric" });
             };
-            if let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
+            if scan && let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
                 return Err(ConditionError::NotFinite { key, value });
             }
             b = b.asymmetric(d);

@@ -129,8 +129,9 @@ impl Block<'_> {
                 slot[1] = NAN_C;
                 slot[..roots.len()].copy_from_slice(&roots);
                 let c = motion.characteristics(g);
-                for (q, (_, get)) in QUANTITIES.iter().enumerate() {
-                    self.values[k * QUANTITIES.len() + q][i] = get(&c).unwrap_or(f64::NAN);
+                let columns = &mut self.values[k * QUANTITIES.len()..(k + 1) * QUANTITIES.len()];
+                for (column, (_, get)) in columns.iter_mut().zip(&QUANTITIES) {
+                    column[i] = get(&c).unwrap_or(f64::NAN);
                 }
             }
         };
