@@ -78,14 +78,22 @@ struct Block<'a> {
     values: Vec<&'a mut [f64]>,
 }
 
+/// `len` copies of `x`, written on all cores (the first touch of a fresh page is a page fault:
+/// filling 50 MB of columns on one thread would be a serial step of the batch).
+fn filled<T: Clone + Send>(x: T, len: usize) -> Vec<T> {
+    let mut v = Vec::with_capacity(len);
+    v.par_extend(rayon::iter::repeat_n(x, len));
+    v
+}
+
 impl Columns {
     fn new(n: usize) -> Columns {
         Columns {
             valid: vec![false; n],
-            symmetric: vec![NAN_C; 4 * n],
-            asymmetric: vec![NAN_C; 4 * n],
-            roots: MODES.iter().map(|_| vec![NAN_C; 2 * n]).collect(),
-            values: (0..MODES.len() * QUANTITIES.len()).map(|_| vec![f64::NAN; n]).collect(),
+            symmetric: filled(NAN_C, 4 * n),
+            asymmetric: filled(NAN_C, 4 * n),
+            roots: MODES.iter().map(|_| filled(NAN_C, 2 * n)).collect(),
+            values: (0..MODES.len() * QUANTITIES.len()).map(|_| filled(f64::NAN, n)).collect(),
         }
     }
 
