@@ -243,7 +243,7 @@ fn flat_earth_position_and_location_invert() {
         longitude_rad: -1.2999,
         altitude_m: 1234.0,
     };
-    let back = planet.locate(planet.position(g).unwrap()).unwrap().geodetic;
+    let back = planet.locate(planet.position(g).unwrap()).unwrap().geodetic();
     assert!((back.latitude_rad - g.latitude_rad).abs() < 1e-15);
     assert!((back.longitude_rad - g.longitude_rad).abs() < 1e-15);
     assert!((back.altitude_m - g.altitude_m).abs() < 1e-9);
