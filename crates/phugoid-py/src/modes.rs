@@ -99,14 +99,14 @@ impl Columns {
 
     /// The columns cut into blocks of [`BLOCK`] rows.
     fn blocks(&mut self) -> Vec<Block<'_>> {
-        let mut valid = self.valid.chunks_mut(BLOCK);
+        let valid = self.valid.chunks_mut(BLOCK);
         let mut symmetric = self.symmetric.chunks_mut(4 * BLOCK);
         let mut asymmetric = self.asymmetric.chunks_mut(4 * BLOCK);
         let mut roots: Vec<_> = self.roots.iter_mut().map(|c| c.chunks_mut(2 * BLOCK)).collect();
         let mut values: Vec<_> = self.values.iter_mut().map(|c| c.chunks_mut(BLOCK)).collect();
         let mut out = Vec::new();
         let mut start = 0;
-        while let Some(v) = valid.next() {
+        for v in valid {
             let len = v.len();
             out.push(Block {
                 start,
