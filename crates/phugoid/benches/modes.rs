@@ -1,6 +1,7 @@
 //! Speed of the eigenmotion analysis (notes ch. 10-11): one full condition (both linear models,
-//! eigen-decomposition, identification, characteristics; goal ≤ 2 µs), its parts, and 100,000
-//! conditions of a mass/cg sweep in parallel with rayon.
+//! eigen-decomposition, identification, characteristics; goal ≤ 2 µs), the same as the sweep
+//! row `condition_summary`, its parts, and 100,000 conditions of a mass/cg sweep in parallel
+//! with rayon (both routes).
 //!
 //! Run: `cargo bench -p phugoid --bench modes`.
 
@@ -20,6 +21,9 @@ fn one_condition(c: &mut Criterion) {
     let mut g = c.benchmark_group("modes");
     g.bench_function("full_condition_ce500_cruise", |b| {
         b.iter(|| modes::condition_modes(black_box(&cruise)).unwrap())
+    });
+    g.bench_function("summary_condition_ce500_cruise", |b| {
+        b.iter(|| modes::condition_summary(black_box(&cruise)).unwrap())
     });
     g.bench_function("eigenvalues_4x4", |b| {
         b.iter(|| Spectrum::new(black_box(&sym.nondimensional.a)).unwrap())
@@ -52,6 +56,14 @@ fn sweep_100k(c: &mut Criterion) {
             black_box(&conditions)
                 .par_iter()
                 .map(|c| modes::condition_modes(c).unwrap().symmetric.unwrap().modes.len())
+                .sum::<usize>()
+        })
+    });
+    g.bench_function("100k_conditions_rayon_summary", |b| {
+        b.iter(|| {
+            black_box(&conditions)
+                .par_iter()
+                .map(|c| modes::condition_summary(c).unwrap().symmetric.unwrap().groups().len())
                 .sum::<usize>()
         })
     });

@@ -16,12 +16,17 @@ use super::{C64, ModeRoots, ModesError, Motion, eigen};
 use crate::aircraft::Condition;
 use crate::linear;
 use nalgebra::Matrix4;
+use serde::{Serialize, Serializer};
 
 /// The eigenvalues and named modes of one motion of a condition, without eigenvectors and
 /// without the characteristics, which [`MotionSummary::characteristics`] computes on demand
 /// (see the [module documentation](self)). The groups are those of
 /// [`super::MotionModes::modes`], in the same order, as indices into
 /// [`MotionSummary::eigenvalues`].
+///
+/// Serializes as `{motion, time_scale_s, eigenvalues, groups, ambiguity}`, each eigenvalue as
+/// `{"re": ξ, "im": η}` and a group as `{name, indices}` (docs/conventions.md, "Library results
+/// as JSON").
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionSummary {
     /// Which motion.
@@ -62,14 +67,36 @@ impl MotionSummary {
 }
 
 /// The summaries of both motions of a condition; a motion whose derivatives the condition lacks
-/// is `None`.
-#[derive(Debug, Clone, PartialEq)]
+/// is `None`. Serializes as `{symmetric, asymmetric}` (`MotionSummary` or `null`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ConditionSummary {
     /// Symmetric motion (short period, phugoid), if the condition has its derivatives.
     pub symmetric: Option<MotionSummary>,
     /// Asymmetric motion (aperiodic roll, Dutch roll, spiral), if the condition has its
     /// derivatives.
     pub asymmetric: Option<MotionSummary>,
+}
+
+impl Serialize for MotionSummary {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        #[derive(Serialize)]
+        struct Json<'a> {
+            motion: Motion,
+            time_scale_s: f64,
+            #[serde(serialize_with = "super::complex_json::list")]
+            eigenvalues: &'a [C64],
+            groups: &'a [NamedGroup],
+            ambiguity: &'a Option<Ambiguity>,
+        }
+        Json {
+            motion: self.motion,
+            time_scale_s: self.time_scale_s,
+            eigenvalues: &self.eigenvalues,
+            groups: self.groups(),
+            ambiguity: &self.ambiguity,
+        }
+        .serialize(s)
+    }
 }
 
 /// Decompose, identify and characterise one motion from its A_nd, keeping the summary.
@@ -196,6 +223,33 @@ mod tests {
         let symmetric_only = cruise.to_builder().asymmetric(None).build().unwrap();
         assert!(condition_summary(&symmetric_only).unwrap().asymmetric.is_none());
         check(&symmetric_only);
+    }
+
+    #[test]
+    fn the_summary_serializes_as_condition_modes_does_its_shared_keys() {
+        // motion, time_scale_s and the λ (as eigenpairs[k].lambda), the groups' names and
+        // indices as the modes', the ambiguity: the same JSON values as the full route's.
+        let mut c = database::builtin("citation-500").unwrap().conditions[0].clone();
+        c.asymmetric.as_mut().unwrap().cn_beta = -0.1; // an ambiguity to serialize
+        let full = serde_json::to_value(condition_modes(&c).unwrap()).unwrap();
+        let summary = serde_json::to_value(condition_summary(&c).unwrap()).unwrap();
+        for motion in ["symmetric", "asymmetric"] {
+            let (f, s) = (&full[motion], &summary[motion]);
+            for key in ["motion", "time_scale_s", "ambiguity"] {
+                assert_eq!(s[key], f[key], "{motion} {key}");
+            }
+            let lambdas: Vec<_> =
+                f["eigenpairs"].as_array().unwrap().iter().map(|e| &e["lambda"]).collect();
+            let eigenvalues: Vec<_> = s["eigenvalues"].as_array().unwrap().iter().collect();
+            assert_eq!(eigenvalues, lambdas, "{motion}");
+            let modes = f["modes"].as_array().unwrap();
+            let groups = s["groups"].as_array().unwrap();
+            assert_eq!(groups.len(), modes.len());
+            for (g, m) in groups.iter().zip(modes) {
+                assert_eq!((&g["name"], &g["indices"]), (&m["name"], &m["indices"]), "{motion}");
+            }
+        }
+        assert!(summary["asymmetric"]["ambiguity"].is_string());
     }
 
     #[test]
