@@ -129,13 +129,19 @@ impl Block<'_> {
         let Some(m) = modes else { return };
         self.valid[i] = true;
         let mut fill = |motion: &MotionSummary, eigenvalues: &mut [C64]| {
-            eigenvalues.copy_from_slice(&motion.eigenvalues);
+            // Element by element: a fixed-size copy the compiler keeps in registers (a slice
+            // copy of a length it cannot see is a call to memcpy per row).
+            for (x, z) in eigenvalues.iter_mut().zip(motion.eigenvalues) {
+                *x = z;
+            }
             for g in motion.groups() {
                 let Some(k) = MODES.iter().position(|n| *n == g.name) else { continue };
                 let roots = motion.eigenvalues_of(g);
                 let slot = &mut self.roots[k][2 * i..2 * i + 2];
                 slot[1] = NAN_C;
-                slot[..roots.len()].copy_from_slice(&roots);
+                for (x, z) in slot.iter_mut().zip(roots) {
+                    *x = z;
+                }
                 let c = motion.characteristics(g);
                 let columns = &mut self.values[k * QUANTITIES.len()..(k + 1) * QUANTITIES.len()];
                 for (column, (_, get)) in columns.iter_mut().zip(&QUANTITIES) {

@@ -170,6 +170,7 @@ impl<T: Motion<M>, const M: usize> LinearModel<T, M> {
 
     /// The operator form and the non-dimensional state-space form of [`Self::new`], without
     /// the dimensional copy (for the modes, which need only A_nd).
+    #[inline]
     pub(crate) fn nondimensional_of(
         condition: &Condition,
     ) -> Result<(OperatorForm<M>, StateSpace<4, M>), LinearError> {
