@@ -26,6 +26,12 @@ Usage:  python3 bench/peers/python_module.py [N]    (from anywhere; sets up benc
 
 Ratios are peer time / phugoid time (> 1: phugoid faster). On the shared 2-core machine wall
 times swing with the other developers' builds: compare within one run only.
+
+OpenBLAS (under numpy, and scipy under python-control) runs with one thread
+(OPENBLAS_NUM_THREADS=1 unless set): for 4×4 matrices it computes on one thread anyway, while
+its idle thread pools, once control has imported scipy, spin on the cores phugoid's workers run
+on, and that CPU was counted against phugoid (modes_batch 1.66 -> 1.44 us per condition with
+control imported, 2026-12-24).
 """
 import importlib.metadata
 import os
@@ -37,6 +43,8 @@ import time
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
+# Before numpy or scipy is imported (see the docstring).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 
 def ensure_venv():
