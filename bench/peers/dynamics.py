@@ -34,7 +34,8 @@ wall times (ms per run) are printed beside it:
   output's evaluation when there was one), with an output sample (position, geodetic
   coordinates, Euler angles, atmosphere, air data) every 0.1 s, or every step for steps longer
   than 0.1 s; and the adaptive Dormand-Prince 5(4) at rtol = atol from 1e-2 to 1e-10 with its
-  dense output every 3 s (its largest step). Samples go into a new vector; CSV writing is not
+  dense output every 3 s (its largest step). The ladders are dense so that each JSBSim row finds a
+  phugoid row of nearly its own accuracy. Samples go into a new vector; CSV writing is not
   included.
 - JSBSim: steps from 0.1 s to 0.001 s, its default integrators and Adams-Bashforth 4 for all
   four; `FGFDMExec.run()` once per step from Python after `run_ic()` (one evaluation of its
@@ -260,9 +261,9 @@ CASES = [
       "bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
       "bodyAngularRateWrtEi_deg_s_Yaw"], "deg or deg/s"),
 ]
-PHUGOID_STEPS = [3.0, 2.0, 1.5, 1.0, 0.75, 0.6, 0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.1, 0.05, 0.025, 0.02,
-                 0.01, 0.005]
-PHUGOID_TOLERANCES = [1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10]
+PHUGOID_STEPS = [3.0, 2.5, 2.0, 1.5, 1.2, 1.0, 0.75, 0.6, 0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.1, 0.05,
+                 0.025, 0.02, 0.01, 0.005]
+PHUGOID_TOLERANCES = [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-6, 1e-8, 1e-10]
 JSBSIM_STEPS = [0.1, 0.05, 0.02, 0.01, 0.005, 0.0025, 0.001]
 JSBSIM_AB4 = {"rate/rotational": 5, "rate/translational": 5,
               "position/rotational": 5, "position/translational": 5}
