@@ -12,7 +12,7 @@ use crate::table::{Table, sig};
 use crate::units::{self, KT_M_S};
 use anyhow::anyhow;
 use phugoid::statics::airworthiness::{self, Check, Control};
-use phugoid::statics::manoeuvre::{self, Manoeuvre, PitchDamping};
+use phugoid::statics::manoeuvre::{self, Manoeuvre};
 use phugoid::statics::{Models, StickForceBias, StickFree};
 use phugoid_plot::trim_curve::{CurveFigure, CurvePanel};
 use serde::Serialize;
@@ -119,7 +119,7 @@ pub fn run(args: Args, global: Global) -> CommandResult {
     let selected = resolve::select(&args.aircraft)?;
     let statics = statics_of(&selected)?;
     let c = selected.condition();
-    let Models { fixed, free, .. } = statics.models(selected.condition());
+    let Models { fixed, free, damping } = statics.models(selected.condition());
     let fixed =
         fixed.map_err(|e| Failure::Data(anyhow!("the trim curve of '{}' {e}", selected.origin)))?;
     let xcg = cg_of(&selected).map_err(|e| Failure::usage(format!("trim-curve {e}")))?;
@@ -167,18 +167,10 @@ pub fn run(args: Args, global: Global) -> CommandResult {
         if let Some(slope) = airworthiness::average_slope(&points) {
             checks.push(airworthiness::part25_stick_force_gradient(slope));
         }
-        let cm_q = c.symmetric.map(|s| s.derivatives().cm_q).or(statics.cm_q);
-        match cm_q {
-            Some(cm_q) => {
-                let damping = PitchDamping { cm_q, mu_c: c.mu_c() };
-                let per_g = manoeuvre::stick_force_per_g(
-                    f,
-                    xcg,
-                    weight,
-                    &damping,
-                    Manoeuvre::PullUp,
-                    &bias,
-                );
+        match &damping {
+            Ok(damping) => {
+                let per_g =
+                    manoeuvre::stick_force_per_g(f, xcg, weight, damping, Manoeuvre::PullUp, &bias);
                 checks.push(airworthiness::part23_force_at_limit_load(
                     per_g,
                     args.limit_load,
@@ -186,7 +178,7 @@ pub fn run(args: Args, global: Global) -> CommandResult {
                     Control::WheelTwoHands,
                 ));
             }
-            None => notes.push("Part 23.155 check: needs Cmq".into()),
+            Err(_) => notes.push("Part 23.155 check: needs Cmq".into()),
         }
         let forces: Vec<f64> = points.iter().map(|p| p.1).collect();
         checks.push(airworthiness::maximum_pitch_force(&forces, Control::WheelTwoHands));
