@@ -74,14 +74,30 @@ import html.parser
 import pathlib
 import re
 
-tomllib = pytest.importorskip("tomllib")  # Python 3.11+
-
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 UNITS = {"-", "1/rad", "rad", "N"}
 
 
 def _file(name):
-    return tomllib.loads((ROOT / "aircraft" / f"{name}.toml").read_text(encoding="utf-8"))
+    """The numbers of the built-in aircraft file `name` by table (each `[[condition]]` a list
+    item), read line by line: the files are `key = number  # comment` lines under table
+    headers, and the standard library reads TOML only from Python 3.11 (tomllib) while the
+    module supports 3.9."""
+    out, table = {}, None
+    for line in (ROOT / "aircraft" / f"{name}.toml").read_text(encoding="utf-8").splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line.startswith("[["):
+            out.setdefault(line.strip("[]"), []).append({})
+            table = out[line.strip("[]")][-1]
+        elif line.startswith("["):
+            table = out.setdefault(line.strip("[]"), {})
+        elif "=" in line and table is not None:
+            key, value = (x.strip() for x in line.split("=", 1))
+            try:
+                table[key] = float(value)
+            except ValueError:
+                pass  # a text value
+    return out
 
 
 def test_report_rows_are_the_cli_values_with_symbol_and_si_unit(tailplane):
