@@ -162,17 +162,6 @@ pub(crate) const NONE: NodeId = u32::MAX;
 pub(crate) enum Node {
     Constant(f64),
     Slot(u32),
-    /// One of the operators of [`unary`] on one argument, stored inline.
-    Unary {
-        operator: Operator,
-        a: NodeId,
-    },
-    /// One of the operators of [`binary`] on two arguments, stored inline.
-    Binary {
-        operator: Operator,
-        a: NodeId,
-        b: NodeId,
-    },
     /// Any operator on its arguments `children[start..start + len]`.
     Apply {
         operator: Operator,
@@ -184,64 +173,6 @@ pub(crate) enum Node {
         pieces: u32,
         otherwise: NodeId,
     },
-}
-
-/// The one-argument operators evaluated without the general argument list (each exactly as
-/// [`Program::evaluate`]'s general case computes it).
-fn is_unary(operator: Operator) -> bool {
-    use Operator::*;
-    matches!(operator, Minus | Abs | Sin | Cos | Tan | Exp | Ln | Root | Not)
-}
-
-#[inline]
-fn unary(operator: Operator, x: f64) -> f64 {
-    use Operator::*;
-    match operator {
-        Minus => -x,
-        Abs => x.abs(),
-        Sin => x.sin(),
-        Cos => x.cos(),
-        Tan => x.tan(),
-        Exp => x.exp(),
-        Ln => x.ln(),
-        Root => x.sqrt(),
-        Not => {
-            if truth(x) {
-                0.0
-            } else {
-                1.0
-            }
-        }
-        _ => unreachable!("not a unary fast-path operator"),
-    }
-}
-
-/// The two-argument operators evaluated without the general argument list. Plus and times
-/// give the same bits as the general n-ary sum (−0 + a + b) and product (1 · a · b); `max`
-/// and `min` are not here (their n-ary fold treats NaN differently from `f64::max`).
-fn is_binary(operator: Operator) -> bool {
-    use Operator::*;
-    matches!(operator, Plus | Minus | Times | Divide | Power | Atan2 | Lt | Leq | Gt | Geq | Eq)
-}
-
-#[inline]
-fn binary(operator: Operator, a: f64, b: f64) -> f64 {
-    use Operator::*;
-    let boolean = |t: bool| if t { 1.0 } else { 0.0 };
-    match operator {
-        Plus => a + b,
-        Minus => a - b,
-        Times => a * b,
-        Divide => a / b,
-        Power => power(a, b),
-        Atan2 => a.atan2(b),
-        Lt => boolean(a < b),
-        Leq => boolean(a <= b),
-        Gt => boolean(a > b),
-        Geq => boolean(a >= b),
-        Eq => boolean(a == b),
-        _ => unreachable!("not a binary fast-path operator"),
-    }
 }
 
 /// `power`: an integer exponent up to 64 by repeated multiplication, else `powf`.
@@ -283,15 +214,9 @@ impl Program {
                 for a in arguments {
                     ids.push(self.compile(a, slot, reads)?);
                 }
-                match ids[..] {
-                    [a] if is_unary(*operator) => Node::Unary { operator: *operator, a },
-                    [a, b] if is_binary(*operator) => Node::Binary { operator: *operator, a, b },
-                    _ => {
-                        let start = self.children.len() as u32;
-                        self.children.extend_from_slice(&ids);
-                        Node::Apply { operator: *operator, start, len: ids.len() as u32 }
-                    }
-                }
+                let start = self.children.len() as u32;
+                self.children.extend_from_slice(&ids);
+                Node::Apply { operator: *operator, start, len: ids.len() as u32 }
             }
             Expression::Piecewise { pieces, otherwise } => {
                 let mut ids = Vec::with_capacity(2 * pieces.len());
@@ -335,8 +260,6 @@ impl Program {
         match self.nodes[id as usize] {
             Node::Constant(_) => true,
             Node::Slot(_) => false,
-            Node::Unary { a, .. } => constant(a),
-            Node::Binary { a, b, .. } => constant(a) && constant(b),
             Node::Apply { start, len, .. } => {
                 self.children[start as usize..(start + len) as usize].iter().all(|&c| constant(c))
             }
@@ -354,10 +277,6 @@ impl Program {
         match self.nodes[id as usize] {
             Node::Constant(x) => x,
             Node::Slot(s) => slots[s as usize],
-            Node::Unary { operator, a } => unary(operator, self.evaluate(a, slots)),
-            Node::Binary { operator, a, b } => {
-                binary(operator, self.evaluate(a, slots), self.evaluate(b, slots))
-            }
             Node::Apply { operator, start, len } => {
                 let args = &self.children[start as usize..(start + len) as usize];
                 self.apply(operator, args, slots)
@@ -444,17 +363,20 @@ pub(crate) fn truth(x: f64) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    fn n(x: f64) -> Expression {
+    /// A number.
+    pub(crate) fn n(x: f64) -> Expression {
         Expression::Number(x)
     }
-    fn v(id: &str) -> Expression {
+    /// A variable by `varID`.
+    pub(crate) fn v(id: &str) -> Expression {
         let location = Location { line: 1, column: 1, element: "ci".into() };
         Expression::Variable { var_id: id.into(), location }
     }
-    fn ap(operator: Operator, arguments: Vec<Expression>) -> Expression {
+    /// An operator applied to `arguments`.
+    pub(crate) fn ap(operator: Operator, arguments: Vec<Expression>) -> Expression {
         Expression::Apply { operator, arguments }
     }
 
@@ -467,37 +389,11 @@ mod tests {
         p.evaluate(root, &[x, y])
     }
 
-    /// The inline one- and two-argument nodes give the same bits as the general n-ary node for
-    /// every operator they take, NaN, ±0 and ±inf included; and a constant subexpression is
-    /// folded to the value it evaluates to.
+    /// A constant subexpression is folded to the value it evaluates to; one that reads a
+    /// variable is not.
     #[test]
-    fn inline_nodes_and_folding_match_the_general_evaluation() {
+    fn constant_subexpressions_are_folded() {
         use Operator::*;
-        let values = [0.0, -0.0, 1.5, -2.25, 3.0, 1e300, f64::INFINITY, -f64::INFINITY, f64::NAN];
-        let same = |x: f64, y: f64| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan());
-        let mut p = Program::default();
-        p.nodes.extend([Node::Slot(0), Node::Slot(1)]);
-        p.children.extend([0, 1]);
-        for op in [Minus, Abs, Sin, Cos, Tan, Exp, Ln, Root, Not] {
-            assert!(is_unary(op));
-            p.nodes.push(Node::Apply { operator: op, start: 0, len: 1 });
-            let general = (p.nodes.len() - 1) as NodeId;
-            for &x in &values {
-                let (fast, slow) = (unary(op, x), p.evaluate(general, &[x, 0.0]));
-                assert!(same(fast, slow), "{op:?}({x}): inline {fast}, general {slow}");
-            }
-        }
-        for op in [Plus, Minus, Times, Divide, Power, Atan2, Lt, Leq, Gt, Geq, Eq] {
-            assert!(is_binary(op));
-            p.nodes.push(Node::Apply { operator: op, start: 0, len: 2 });
-            let general = (p.nodes.len() - 1) as NodeId;
-            for &x in &values {
-                for &y in &values {
-                    let (fast, slow) = (binary(op, x, y), p.evaluate(general, &[x, y]));
-                    assert!(same(fast, slow), "{op:?}({x}, {y}): inline {fast}, general {slow}");
-                }
-            }
-        }
         // (2 + 3) * x: the sum is folded, the product is not.
         let mut q = Program::default();
         let mut reads = Vec::new();
@@ -506,7 +402,14 @@ mod tests {
         let root = q.compile(&e, &mut slot, &mut reads).unwrap();
         assert_eq!(q.evaluate(root, &[4.0]), 20.0);
         assert!(q.nodes.contains(&Node::Constant(5.0)), "2 + 3 folded: {:?}", q.nodes);
-        assert!(!q.nodes.iter().any(|n| matches!(n, Node::Binary { operator: Plus, .. })));
+        let applies: Vec<_> = q
+            .nodes
+            .iter()
+            .filter_map(
+                |n| if let Node::Apply { operator, .. } = n { Some(*operator) } else { None },
+            )
+            .collect();
+        assert_eq!(applies, [Times], "only the product is left: {:?}", q.nodes);
     }
 
     #[test]

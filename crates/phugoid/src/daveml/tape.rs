@@ -192,14 +192,6 @@ impl TapeBuilder {
         match program.node(id) {
             Node::Constant(x) => self.constant(x),
             Node::Slot(s) => s,
-            Node::Unary { operator, a } => {
-                let a = self.emit(program, a);
-                self.one(operator, a)
-            }
-            Node::Binary { operator, a, b } => {
-                let (a, b) = (self.emit(program, a), self.emit(program, b));
-                self.two(operator, a, b)
-            }
             Node::Apply { operator, start, len } => {
                 let args: Vec<u32> =
                     program.children(start, len).iter().map(|&c| self.emit(program, c)).collect();
@@ -383,18 +375,8 @@ fn boolean(t: bool) -> f64 {
 mod tests {
     use super::super::error::Location;
     use super::super::mathml::Expression;
+    use super::super::mathml::tests::{ap, n, v};
     use super::*;
-
-    fn n(x: f64) -> Expression {
-        Expression::Number(x)
-    }
-    fn v(id: &str) -> Expression {
-        let location = Location { line: 1, column: 1, element: "ci".into() };
-        Expression::Variable { var_id: id.into(), location }
-    }
-    fn ap(operator: Operator, arguments: Vec<Expression>) -> Expression {
-        Expression::Apply { operator, arguments }
-    }
 
     /// Every operator at every arity it takes, relations chained, piecewise with and without
     /// `otherwise`, nested: the tape gives the tree's bits for x, y, z over values that include
