@@ -311,23 +311,38 @@ pub struct ConditionModes {
 /// characteristics; the fast path of a parameter sweep. [`analyse`] adds the characteristic
 /// polynomials, Routh–Hurwitz, the verdicts and the approximations.
 pub fn condition_modes(condition: &Condition) -> Result<ConditionModes, ModesError> {
-    // Only A_nd is needed: the models' dimensional copies (what `linear::symmetric` adds) are
-    // not built.
+    let [symmetric, asymmetric] = nondimensional_state_matrices(condition)?;
+    let modes = |m: Option<MotionMatrix>| {
+        m.map(|(motion, a, time_scale_s)| motion_modes(motion, &a, time_scale_s)).transpose()
+    };
+    Ok(ConditionModes { symmetric: modes(symmetric)?, asymmetric: modes(asymmetric)? })
+}
+
+/// One motion's non-dimensional state matrix A_nd and its time scale l/V, s.
+pub(crate) type MotionMatrix = (Motion, Matrix4<f64>, f64);
+
+/// The non-dimensional state matrix A_nd of each motion `condition` has derivatives for, with
+/// the motion's time scale l/V (s: c̄/V or b/V), symmetric first: what [`condition_modes`]
+/// and [`condition_summary`] decompose. Only A_nd is built, not the models' dimensional copies
+/// (what `linear::symmetric` adds).
+pub(crate) fn nondimensional_state_matrices(
+    condition: &Condition,
+) -> Result<[Option<MotionMatrix>; 2], LinearError> {
     let symmetric = match condition.symmetric {
         Some(_) => {
             let (_, nd) = linear::symmetric::symmetric_nondimensional(condition)?;
-            Some(motion_modes(Motion::Symmetric, &nd.a, condition.chord_time_s())?)
+            Some((Motion::Symmetric, nd.a, condition.chord_time_s()))
         }
         None => None,
     };
     let asymmetric = match condition.asymmetric {
         Some(_) => {
             let (_, nd) = linear::asymmetric::asymmetric_nondimensional(condition)?;
-            Some(motion_modes(Motion::Asymmetric, &nd.a, condition.span_time_s())?)
+            Some((Motion::Asymmetric, nd.a, condition.span_time_s()))
         }
         None => None,
     };
-    Ok(ConditionModes { symmetric, asymmetric })
+    Ok([symmetric, asymmetric])
 }
 
 /// Complex numbers in JSON: `{"re": ξ, "im": η}` (nalgebra's `Complex` has no `Serialize`

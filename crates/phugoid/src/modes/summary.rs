@@ -14,7 +14,6 @@ use super::characteristics::{self, Characteristics};
 use super::identify::{self, Ambiguity, ModeName, NamedGroup};
 use super::{C64, ModeRoots, ModesError, Motion, eigen};
 use crate::aircraft::Condition;
-use crate::linear;
 use nalgebra::Matrix4;
 use serde::{Serialize, Serializer};
 
@@ -132,21 +131,11 @@ fn motion_summary(
 /// eigen-decomposition, identification, characteristics), kept without eigenvectors: the row of
 /// a parameter sweep. The errors are those of [`super::condition_modes`].
 pub fn condition_summary(condition: &Condition) -> Result<ConditionSummary, ModesError> {
-    let symmetric = match condition.symmetric {
-        Some(_) => {
-            let (_, nd) = linear::symmetric::symmetric_nondimensional(condition)?;
-            Some(motion_summary(Motion::Symmetric, &nd.a, condition.chord_time_s())?)
-        }
-        None => None,
+    let [symmetric, asymmetric] = super::nondimensional_state_matrices(condition)?;
+    let summary = |m: Option<super::MotionMatrix>| {
+        m.map(|(motion, a, time_scale_s)| motion_summary(motion, &a, time_scale_s)).transpose()
     };
-    let asymmetric = match condition.asymmetric {
-        Some(_) => {
-            let (_, nd) = linear::asymmetric::asymmetric_nondimensional(condition)?;
-            Some(motion_summary(Motion::Asymmetric, &nd.a, condition.span_time_s())?)
-        }
-        None => None,
-    };
-    Ok(ConditionSummary { symmetric, asymmetric })
+    Ok(ConditionSummary { symmetric: summary(symmetric)?, asymmetric: summary(asymmetric)? })
 }
 
 #[cfg(test)]
