@@ -263,25 +263,38 @@ impl Sweep {
             }
         }
         if self.symmetric.is_some() {
-            let Some(d) = symmetric else {
-                return Err(ConditionError::Missing { key: "symmetric" });
-            };
-            if scan && let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
-                return Err(ConditionError::NotFinite { key, value });
-            }
-            b = b.symmetric(d);
+            b = b
+                .symmetric(row_table(symmetric, "symmetric", scan, |d| first_bad(d.key_values()))?);
         }
         if self.asymmetric.is_some() {
-            let Some(d) = asymmetric else {
-                return Err(ConditionError::Missing { key: "asymmetric" });
-            };
-            if scan && let Some((key, value)) = d.key_values().find(|(_, x)| !x.is_finite()) {
-                return Err(ConditionError::NotFinite { key, value });
-            }
-            b = b.asymmetric(d);
+            b = b.asymmetric(row_table(asymmetric, "asymmetric", scan, |d| {
+                first_bad(d.key_values())
+            })?);
         }
         b.build()
     }
+}
+
+/// A row's derivative table `[condition.<key>]` as the builder would take it: missing is an
+/// error, and (with `scan`) so is its first non-finite value (`first_bad`), by key.
+fn row_table<T>(
+    table: Option<T>,
+    key: &'static str,
+    scan: bool,
+    first_bad: impl Fn(&T) -> Option<(&'static str, f64)>,
+) -> Result<T, ConditionError> {
+    let d = table.ok_or(ConditionError::Missing { key })?;
+    match scan.then(|| first_bad(&d)).flatten() {
+        Some((key, value)) => Err(ConditionError::NotFinite { key, value }),
+        None => Ok(d),
+    }
+}
+
+/// The first (key, value) that is not finite.
+fn first_bad(
+    mut key_values: impl Iterator<Item = (&'static str, f64)>,
+) -> Option<(&'static str, f64)> {
+    key_values.find(|(_, x)| !x.is_finite())
 }
 
 /// `b` with the primary value `f` set to `v` (a table field is not a builder setter).
