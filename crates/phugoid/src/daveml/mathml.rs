@@ -158,21 +158,18 @@ pub(crate) type NodeId = u32;
 /// Sentinel for "no otherwise".
 pub(crate) const NONE: NodeId = u32::MAX;
 
+/// One node of a [`Program`]'s arena (read by the tape builder, `super::tape`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Node {
+    /// A number, in the file's units.
     Constant(f64),
+    /// The variable in signal slot `.0`.
     Slot(u32),
-    /// Any operator on its arguments `children[start..start + len]`.
-    Apply {
-        operator: Operator,
-        start: u32,
-        len: u32,
-    },
-    Piecewise {
-        start: u32,
-        pieces: u32,
-        otherwise: NodeId,
-    },
+    /// An operator on its arguments `children[start..start + len]`.
+    Apply { operator: Operator, start: u32, len: u32 },
+    /// (value, condition) pairs `children[start..start + 2·pieces]`, then `otherwise`
+    /// ([`NONE`]: NaN).
+    Piecewise { start: u32, pieces: u32, otherwise: NodeId },
 }
 
 /// `power`: an integer exponent up to 64 by repeated multiplication, else `powf`.

@@ -487,5 +487,9 @@ mod tests {
         assert!(matches!(e.geodetic_to_ecef(nan), Err(EarthError::NotFinite { .. })));
         let centre = Position::origin();
         assert!(matches!(e.ecef_to_geodetic(centre), Err(EarthError::NearCentre { .. })));
+        // Far enough out that the squares overflow: an error, not NaN coordinates.
+        let far = Position::new(1e200, -1e200, 1e200);
+        assert!(matches!(e.height_and_local_axes(far), Err(EarthError::NotFinite { .. })));
+        assert!(matches!(e.ecef_to_geodetic(far), Err(EarthError::NotFinite { .. })));
     }
 }
