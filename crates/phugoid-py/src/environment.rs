@@ -1,5 +1,6 @@
-//! The atmosphere (US-1976, [`phugoid::atmosphere`]), the air data ([`phugoid::airdata`]) and
-//! the attitude conversions ([`phugoid::frames`]) element-wise over numpy arrays (flat,
+//! The atmosphere (US-1976, [`phugoid::atmosphere`]), the air data ([`phugoid::airdata`]), the
+//! WGS-84 geodetic ↔ ECEF conversions ([`phugoid::earth`]) and the attitude conversions
+//! ([`phugoid::frames`]) element-wise over numpy arrays (flat,
 //! contiguous: the Python side reshapes and broadcasts), with the GIL released and, above
 //! [`PARALLEL_FROM`] elements, on all cores.
 
@@ -8,7 +9,8 @@ use nalgebra::Matrix3;
 use numpy::{PyArray1, PyReadonlyArray1};
 use phugoid::airdata::AirData;
 use phugoid::atmosphere::{self, AtmosphereState};
-use phugoid::frames::{EulerAngles, FO, Fb, Quaternion, Rotation};
+use phugoid::earth::{Geodetic, WGS84_ELLIPSOID};
+use phugoid::frames::{EulerAngles, FC, FO, Fb, Position, Quaternion, Rotation};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -37,6 +39,72 @@ fn dict<'py, T>(py: Python<'py>, rows: &[T], fields: &[Field<T>]) -> PyResult<Bo
     let d = PyDict::new(py);
     for (name, get) in fields {
         d.set_item(*name, PyArray1::from_iter(py, rows.iter().map(get)))?;
+    }
+    Ok(d)
+}
+
+const GEODETIC_FIELDS: [Field<Geodetic>; 3] = [
+    ("latitude_rad", |g| g.latitude_rad),
+    ("longitude_rad", |g| g.longitude_rad),
+    ("altitude_m", |g| g.altitude_m),
+];
+
+const ECEF_FIELDS: [Field<Position<FC>>; 3] =
+    [("x_m", |r| r.x()), ("y_m", |r| r.y()), ("z_m", |r| r.z())];
+
+/// The geodetic latitude λ, longitude τ (rad) and height h above the WGS-84 ellipsoid (m) of
+/// each ECEF position (x, y, z in FC, m), [`phugoid::earth::Ellipsoid::ecef_to_geodetic`].
+#[pyfunction]
+#[pyo3(name = "_ecef_to_geodetic")]
+pub fn ecef_to_geodetic<'py>(
+    py: Python<'py>,
+    x_m: PyReadonlyArray1<'py, f64>,
+    y_m: PyReadonlyArray1<'py, f64>,
+    z_m: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (x, y, z) = (x_m.as_slice()?, y_m.as_slice()?, z_m.as_slice()?);
+    if x.len() != y.len() || x.len() != z.len() {
+        return Err(PyValueError::new_err("x, y and z must have the same length"));
+    }
+    let at = |i: usize| WGS84_ELLIPSOID.ecef_to_geodetic(Position::new(x[i], y[i], z[i]));
+    let columns = py.detach(|| columns(x.len(), at, &GEODETIC_FIELDS)).map_err(value_error)?;
+    named_columns(py, &GEODETIC_FIELDS, columns)
+}
+
+/// The ECEF position (x, y, z in FC, m) of each geodetic point (λ, τ rad, h m above the
+/// WGS-84 ellipsoid), [`phugoid::earth::Ellipsoid::geodetic_to_ecef`].
+#[pyfunction]
+#[pyo3(name = "_geodetic_to_ecef")]
+pub fn geodetic_to_ecef<'py>(
+    py: Python<'py>,
+    latitude_rad: PyReadonlyArray1<'py, f64>,
+    longitude_rad: PyReadonlyArray1<'py, f64>,
+    altitude_m: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (lat, lon, h) =
+        (latitude_rad.as_slice()?, longitude_rad.as_slice()?, altitude_m.as_slice()?);
+    if lat.len() != lon.len() || lat.len() != h.len() {
+        return Err(PyValueError::new_err(
+            "latitude, longitude and altitude must have the same length",
+        ));
+    }
+    let at = |i: usize| {
+        let g = Geodetic { latitude_rad: lat[i], longitude_rad: lon[i], altitude_m: h[i] };
+        WGS84_ELLIPSOID.geodetic_to_ecef(g)
+    };
+    let columns = py.detach(|| columns(lat.len(), at, &ECEF_FIELDS)).map_err(value_error)?;
+    named_columns(py, &ECEF_FIELDS, columns)
+}
+
+/// A dict of numpy arrays, one per field, from the columns of [`columns`].
+fn named_columns<'py, T, const K: usize>(
+    py: Python<'py>,
+    fields: &[Field<T>; K],
+    columns: Vec<Vec<f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for ((name, _), values) in fields.iter().zip(columns) {
+        d.set_item(*name, PyArray1::from_vec(py, values))?;
     }
     Ok(d)
 }
@@ -75,11 +143,7 @@ pub fn us1976_arrays<'py>(
         }
     };
     let columns = py.detach(|| columns(h.len(), at, &ATMOSPHERE_FIELDS)).map_err(value_error)?;
-    let d = PyDict::new(py);
-    for ((name, _), values) in ATMOSPHERE_FIELDS.iter().zip(columns) {
-        d.set_item(*name, PyArray1::from_vec(py, values))?;
-    }
-    Ok(d)
+    named_columns(py, &ATMOSPHERE_FIELDS, columns)
 }
 
 /// Rows per task of [`columns`].

@@ -51,6 +51,8 @@ fn _phugoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plots::roots_svg, m)?)?;
     m.add_function(wrap_pyfunction!(environment::us1976_arrays, m)?)?;
     m.add_function(wrap_pyfunction!(environment::airdata, m)?)?;
+    m.add_function(wrap_pyfunction!(environment::ecef_to_geodetic, m)?)?;
+    m.add_function(wrap_pyfunction!(environment::geodetic_to_ecef, m)?)?;
     m.add_function(wrap_pyfunction!(environment::euler_to_quaternion, m)?)?;
     m.add_function(wrap_pyfunction!(environment::quaternion_to_euler, m)?)?;
     m.add_function(wrap_pyfunction!(environment::euler_to_dcm, m)?)?;

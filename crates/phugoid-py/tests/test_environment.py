@@ -105,3 +105,38 @@ def test_dcm_is_the_3_2_1_product():
         phugoid.dcm_to_euler(2 * np.eye(3))
     with pytest.raises(ValueError):
         phugoid.quaternion_to_euler([0, 0, 0, 0])
+
+
+# --- WGS-84 geodetic <-> ECEF -------------------------------------------------------------------
+# WGS-84 (NIMA TR8350.2): a = 6 378 137 m, b = 6 356 752.3142 m. On the equator at 0° the
+# ECEF X is a + h; at the north pole Z is b + h.
+
+
+def test_geodetic_to_ecef_at_the_equator_and_the_pole():
+    r = phugoid.geodetic_to_ecef([0.0, np.pi / 2], [0.0, 0.0], [100.0, 0.0])
+    assert r["x_m"][0] == pytest.approx(6_378_137.0 + 100.0, abs=1e-6)
+    assert abs(r["y_m"][0]) < 1e-9 and abs(r["z_m"][0]) < 1e-9
+    assert r["z_m"][1] == pytest.approx(6_356_752.3142, abs=1e-4)
+    g = phugoid.ecef_to_geodetic(0.0, 0.0, 6_356_752.3142 + 500.0)
+    assert g["latitude_rad"] == pytest.approx(np.pi / 2, abs=1e-15)
+    assert g["altitude_m"] == pytest.approx(500.0, abs=1e-4)
+
+
+def test_geodetic_round_trip_broadcasts():
+    lat = np.linspace(-1.5, 1.5, 7)[:, None]
+    lon = np.array([-3.0, 0.0, 2.0])
+    r = phugoid.geodetic_to_ecef(lat, lon, 10_000.0)
+    assert r["x_m"].shape == (7, 3)
+    g = phugoid.ecef_to_geodetic(r["x_m"], r["y_m"], r["z_m"])
+    assert np.abs(g["latitude_rad"] - lat).max() < 1e-13
+    assert np.abs(g["longitude_rad"] - lon).max() < 1e-13
+    assert np.abs(g["altitude_m"] - 10_000.0).max() < 1e-6
+
+
+def test_geodetic_bad_input_raises():
+    with pytest.raises(ValueError, match="latitude"):
+        phugoid.geodetic_to_ecef(2.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match="finite"):
+        phugoid.ecef_to_geodetic(np.nan, 0.0, 7e6)
+    with pytest.raises(ValueError, match="centre"):
+        phugoid.ecef_to_geodetic(0.0, 0.0, 0.0)

@@ -50,6 +50,8 @@ __all__ = [
     "Linearization",
     "response",
     "atmosphere",
+    "ecef_to_geodetic",
+    "geodetic_to_ecef",
     "airdata",
     "euler_to_quaternion",
     "quaternion_to_euler",
@@ -1188,6 +1190,62 @@ def atmosphere(
         _column(h), float(temperature_offset_k), bool(geopotential)
     )
     return Atmosphere(data, h.shape)
+
+
+def ecef_to_geodetic(x_m, y_m, z_m) -> Dict[str, np.ndarray]:
+    """Geodetic coordinates on the WGS-84 ellipsoid of Earth-centred, Earth-fixed positions,
+    element-wise (arrays broadcast).
+
+    Parameters
+    ----------
+    x_m, y_m, z_m : float or array_like
+        Position in FC (the ECEF frame: origin at the Earth's centre, Z to the north pole, X
+        through 0° longitude on the equator), m.
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        ``latitude_rad`` (geodetic λ), ``longitude_rad`` (τ, east positive, -π to π) and
+        ``altitude_m`` (height above the ellipsoid), in the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        For a non-finite coordinate or a position within 1000 m of the Earth's centre.
+    """
+    x, y, z = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in (x_m, y_m, z_m)))
+    data = _phugoid._ecef_to_geodetic(_column(x), _column(y), _column(z))
+    return {k: v.reshape(x.shape) for k, v in data.items()}
+
+
+def geodetic_to_ecef(latitude_rad, longitude_rad, altitude_m) -> Dict[str, np.ndarray]:
+    """Earth-centred, Earth-fixed positions of points given on the WGS-84 ellipsoid,
+    element-wise (arrays broadcast); the inverse of :func:`ecef_to_geodetic`.
+
+    Parameters
+    ----------
+    latitude_rad : float or array_like
+        Geodetic latitude λ, rad, -π/2 to π/2.
+    longitude_rad : float or array_like
+        Longitude τ, rad, east positive.
+    altitude_m : float or array_like
+        Height above the ellipsoid, m.
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        ``x_m``, ``y_m``, ``z_m``: the position in FC, m, in the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        For a non-finite value or a latitude outside ±π/2.
+    """
+    lat, lon, h = np.broadcast_arrays(
+        *(np.asarray(v, dtype=np.float64) for v in (latitude_rad, longitude_rad, altitude_m))
+    )
+    data = _phugoid._geodetic_to_ecef(_column(lat), _column(lon), _column(h))
+    return {k: v.reshape(lat.shape) for k, v in data.items()}
 
 
 def airdata(

@@ -161,6 +161,14 @@ def _response(
 def _atmosphere(
     altitude_m: npt.NDArray[np.float64], temperature_offset_k: float, geopotential: bool
 ) -> Dict[str, npt.NDArray[np.float64]]: ...
+def _ecef_to_geodetic(
+    x_m: npt.NDArray[np.float64], y_m: npt.NDArray[np.float64], z_m: npt.NDArray[np.float64]
+) -> Dict[str, npt.NDArray[np.float64]]: ...
+def _geodetic_to_ecef(
+    latitude_rad: npt.NDArray[np.float64],
+    longitude_rad: npt.NDArray[np.float64],
+    altitude_m: npt.NDArray[np.float64],
+) -> Dict[str, npt.NDArray[np.float64]]: ...
 def _airdata(
     altitude_m: npt.NDArray[np.float64],
     speed: npt.NDArray[np.float64],
