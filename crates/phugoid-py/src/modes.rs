@@ -7,12 +7,12 @@
 use crate::aircraft::{Field, PyCondition, Sweep};
 use crate::errors::value_error;
 use nalgebra::Complex;
-use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
+use numpy::{PyArray1, PyReadonlyArray1};
 use phugoid::aircraft::Condition;
-use phugoid::modes::{self, C64, Characteristics, ConditionSummary, ModeName, MotionSummary};
+use phugoid::modes::{self, C64, Characteristics, ConditionSummary, ModeName};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PySlice};
 use rayon::prelude::*;
 
 /// `modes::analyse(condition)` as JSON (the library's serialization, the schema of
@@ -55,117 +55,151 @@ const NAN_C: C64 = Complex { re: f64::NAN, im: f64::NAN };
 /// split costs nothing (a few hundred tasks for 10⁵ rows).
 const BLOCK: usize = 256;
 
-/// The output columns of a batch, allocated once and written in place by the tasks (each row
-/// goes straight from the library's result into the arrays, which then become numpy arrays
-/// without a copy: no per-row intermediate record and no gathering pass).
+/// f64 slots per row of the output: the 2 × 4 eigenvalues and the 5 × 2 mode roots as (re, im)
+/// pairs, then the 5 × 6 characteristics.
+const ROW_SLOTS: usize = 2 * (4 + 4 + 2 * MODES.len()) + MODES.len() * QUANTITIES.len();
+
+/// The output of a batch: one zeroed f64 buffer that every column is a run of (complex columns
+/// as interleaved (re, im) pairs, as numpy's complex128 lays them out), and the `valid` flags.
+/// Each task writes every slot of its rows exactly once, straight from the library's result,
+/// and the columns become numpy views of the one buffer without a copy.
+///
+/// One zeroed allocation, written once, rather than forty columns filled with NaN and then
+/// written: 9 % less CPU per row on one thread, 3 % less wall time on two cores
+/// (bench/runs/2026-12-24-shared-2core, the second round). Asking the kernel for transparent
+/// huge pages for it (2 MB faults instead of 4 kB ones) was tried and was slower: the kernel
+/// then clears 2 MB at a time ahead of the writes, out of cache.
 struct Columns {
     valid: Vec<bool>,
-    symmetric: Vec<C64>,
-    asymmetric: Vec<C64>,
-    /// Per mode of [`MODES`]: its roots, two per row (the second NaN for a single real root).
-    roots: Vec<Vec<C64>>,
-    /// Per mode of [`MODES`], per quantity of [`QUANTITIES`]: one value per row.
-    values: Vec<Vec<f64>>,
+    data: Vec<f64>,
+}
+
+/// The columns of a batch of `n` rows in the buffer, in order: (name, f64 slots per row,
+/// complex). Complex columns hold `slots / 2` complex numbers per row.
+fn layout() -> Vec<(String, usize, bool)> {
+    let mut out = vec![
+        ("symmetric_eigenvalues".to_string(), 8, true),
+        ("asymmetric_eigenvalues".to_string(), 8, true),
+    ];
+    for mode in MODES {
+        out.push((format!("{}_eigenvalues", mode.as_str()), 4, true));
+        for (name, _) in &QUANTITIES {
+            out.push((format!("{}_{name}", mode.as_str()), 1, false));
+        }
+    }
+    debug_assert_eq!(out.iter().map(|c| c.1).sum::<usize>(), ROW_SLOTS);
+    out
 }
 
 /// The rows `start..start + valid.len()` of [`Columns`], for one task.
 struct Block<'a> {
     start: usize,
     valid: &'a mut [bool],
-    symmetric: &'a mut [C64],
-    asymmetric: &'a mut [C64],
-    roots: Vec<&'a mut [C64]>,
-    values: Vec<&'a mut [f64]>,
-}
-
-/// `len` copies of `x`, written on all cores (the first touch of a fresh page is a page fault:
-/// filling 50 MB of columns on one thread would be a serial step of the batch).
-fn filled<T: Clone + Send>(x: T, len: usize) -> Vec<T> {
-    let mut v = Vec::with_capacity(len);
-    v.par_extend(rayon::iter::repeat_n(x, len));
-    v
+    /// (re, im) pairs, 4 per row.
+    symmetric: &'a mut [f64],
+    asymmetric: &'a mut [f64],
+    /// Per mode of [`MODES`]: its roots as (re, im) pairs, 2 per row (the second NaN for a
+    /// single real root).
+    roots: [&'a mut [f64]; MODES.len()],
+    /// Per mode of [`MODES`], per quantity of [`QUANTITIES`]: one value per row.
+    values: [&'a mut [f64]; MODES.len() * QUANTITIES.len()],
 }
 
 impl Columns {
     fn new(n: usize) -> Columns {
-        Columns {
-            valid: vec![false; n],
-            symmetric: filled(NAN_C, 4 * n),
-            asymmetric: filled(NAN_C, 4 * n),
-            roots: MODES.iter().map(|_| filled(NAN_C, 2 * n)).collect(),
-            values: (0..MODES.len() * QUANTITIES.len()).map(|_| filled(f64::NAN, n)).collect(),
-        }
+        // Zeroed (calloc: fresh pages from the kernel, not written here); every slot is then
+        // written once by its row's task.
+        Columns { valid: vec![false; n], data: vec![0.0; ROW_SLOTS * n] }
     }
 
     /// The columns cut into blocks of [`BLOCK`] rows.
     fn blocks(&mut self) -> Vec<Block<'_>> {
-        let valid = self.valid.chunks_mut(BLOCK);
-        let mut symmetric = self.symmetric.chunks_mut(4 * BLOCK);
-        let mut asymmetric = self.asymmetric.chunks_mut(4 * BLOCK);
-        let mut roots: Vec<_> = self.roots.iter_mut().map(|c| c.chunks_mut(2 * BLOCK)).collect();
-        let mut values: Vec<_> = self.values.iter_mut().map(|c| c.chunks_mut(BLOCK)).collect();
-        let mut out = Vec::new();
+        let n = self.valid.len();
+        let mut columns = Vec::with_capacity(2 + MODES.len() * (1 + QUANTITIES.len()));
+        let mut rest = self.data.as_mut_slice();
+        for (_, slots, _) in layout() {
+            let (column, tail) = rest.split_at_mut(slots * n);
+            columns.push(column.chunks_mut(slots * BLOCK));
+            rest = tail;
+        }
+        let mut next = |k: usize| columns[k].next().expect("as many blocks as rows");
+        let mut out = Vec::with_capacity(n.div_ceil(BLOCK));
         let mut start = 0;
-        for v in valid {
-            let len = v.len();
-            out.push(Block {
-                start,
-                valid: v,
-                symmetric: symmetric.next().expect("as many blocks as rows"),
-                asymmetric: asymmetric.next().expect("as many blocks as rows"),
-                roots: roots.iter_mut().map(|c| c.next().expect("as many blocks")).collect(),
-                values: values.iter_mut().map(|c| c.next().expect("as many blocks")).collect(),
-            });
+        for valid in self.valid.chunks_mut(BLOCK) {
+            let len = valid.len();
+            let symmetric = next(0);
+            let asymmetric = next(1);
+            // Column 2 + k (1 + Q) is mode k's roots, the Q after it its characteristics.
+            let q = QUANTITIES.len();
+            let roots = std::array::from_fn(|k| next(2 + k * (1 + q)));
+            let values = std::array::from_fn(|j| next(2 + (j / q) * (1 + q) + 1 + j % q));
+            out.push(Block { start, valid, symmetric, asymmetric, roots, values });
             start += len;
         }
         out
     }
 }
 
+/// Write the complex numbers `z` as (re, im) pairs into `slots`.
+#[inline(always)]
+fn put<const N: usize>(slots: &mut [f64], z: [C64; N]) {
+    for (pair, z) in slots.chunks_exact_mut(2).zip(z) {
+        pair[0] = z.re;
+        pair[1] = z.im;
+    }
+}
+
 impl Block<'_> {
-    /// Row `start + i` from the modes of its condition; an error leaves the row NaN with
-    /// `valid = False`, as the columns were filled.
+    /// Row `start + i` from the modes of its condition: every slot of the row, NaN where a
+    /// motion, a mode or the whole row (an error: `valid = False`) has no value.
     fn write(&mut self, i: usize, modes: Option<ConditionSummary>) {
-        let Some(m) = modes else { return };
-        self.valid[i] = true;
-        let mut fill = |motion: &MotionSummary, eigenvalues: &mut [C64]| {
-            // Element by element: a fixed-size copy the compiler keeps in registers (a slice
-            // copy of a length it cannot see is a call to memcpy per row).
-            for (x, z) in eigenvalues.iter_mut().zip(motion.eigenvalues) {
-                *x = z;
-            }
+        let mut written = [false; MODES.len()];
+        let (symmetric, asymmetric) = match &modes {
+            Some(m) => (m.symmetric.as_ref(), m.asymmetric.as_ref()),
+            None => (None, None),
+        };
+        self.valid[i] = modes.is_some();
+        for (motion, eigenvalues) in
+            [(symmetric, &mut *self.symmetric), (asymmetric, &mut *self.asymmetric)]
+        {
+            let slots = &mut eigenvalues[8 * i..8 * i + 8];
+            let Some(motion) = motion else {
+                put(slots, [NAN_C; 4]);
+                continue;
+            };
+            put(slots, motion.eigenvalues);
             for g in motion.groups() {
                 let Some(k) = MODES.iter().position(|n| *n == g.name) else { continue };
+                written[k] = true;
                 let roots = motion.eigenvalues_of(g);
-                let slot = &mut self.roots[k][2 * i..2 * i + 2];
-                slot[1] = NAN_C;
-                for (x, z) in slot.iter_mut().zip(roots) {
-                    *x = z;
-                }
+                put(
+                    &mut self.roots[k][4 * i..4 * i + 4],
+                    [roots[0], roots.get(1).copied().unwrap_or(NAN_C)],
+                );
                 let c = motion.characteristics(g);
                 let columns = &mut self.values[k * QUANTITIES.len()..(k + 1) * QUANTITIES.len()];
                 for (column, (_, get)) in columns.iter_mut().zip(&QUANTITIES) {
                     column[i] = get(&c).unwrap_or(f64::NAN);
                 }
             }
-        };
-        if let Some(s) = &m.symmetric {
-            fill(s, &mut self.symmetric[4 * i..4 * i + 4]);
         }
-        if let Some(a) = &m.asymmetric {
-            fill(a, &mut self.asymmetric[4 * i..4 * i + 4]);
+        for (k, _) in written.iter().enumerate().filter(|(_, w)| !**w) {
+            put(&mut self.roots[k][4 * i..4 * i + 4], [NAN_C; 2]);
+            for column in &mut self.values[k * QUANTITIES.len()..(k + 1) * QUANTITIES.len()] {
+                column[i] = f64::NAN;
+            }
         }
     }
 }
 
 /// The modes of rows `0..n`, row k `modes(k)` (`None` for a condition that does not build or
 /// whose modes fail), on all cores with the GIL released, as a dict of numpy arrays (see
-/// `phugoid.modes_batch`).
+/// `phugoid.modes_batch`): views of one buffer.
 fn batch<'py, F>(py: Python<'py>, n: usize, modes: F) -> PyResult<Bound<'py, PyDict>>
 where
     F: Fn(usize) -> Option<ConditionSummary> + Sync,
 {
-    let columns = py.detach(|| {
+    let Columns { valid, data } = py.detach(|| {
         let mut columns = Columns::new(n);
         columns.blocks().into_par_iter().for_each(|mut b| {
             for i in 0..b.valid.len() {
@@ -174,21 +208,21 @@ where
         });
         columns
     });
-    let Columns { valid, symmetric, asymmetric, roots, values } = columns;
     let d = PyDict::new(py);
     d.set_item("valid", PyArray1::from_vec(py, valid))?;
-    d.set_item("symmetric_eigenvalues", PyArray1::from_vec(py, symmetric).reshape([n, 4])?)?;
-    d.set_item("asymmetric_eigenvalues", PyArray1::from_vec(py, asymmetric).reshape([n, 4])?)?;
-    let mut values = values.into_iter();
-    for (mode, mode_roots) in MODES.iter().zip(roots) {
-        d.set_item(
-            format!("{}_eigenvalues", mode.as_str()),
-            PyArray1::from_vec(py, mode_roots).reshape([n, 2])?,
-        )?;
-        for (name, _) in &QUANTITIES {
-            let column = values.next().expect("one column per mode and quantity");
-            d.set_item(format!("{}_{name}", mode.as_str()), PyArray1::from_vec(py, column))?;
-        }
+    let buffer = PyArray1::from_vec(py, data).into_any();
+    let mut offset = 0;
+    for (name, slots, complex) in layout() {
+        let column =
+            buffer.get_item(PySlice::new(py, offset as isize, (offset + slots * n) as isize, 1))?;
+        offset += slots * n;
+        let column = if complex {
+            let c = column.call_method1("view", ("complex128",))?;
+            c.call_method1("reshape", ((n, slots / 2),))?
+        } else {
+            column
+        };
+        d.set_item(name, column)?;
     }
     Ok(d)
 }

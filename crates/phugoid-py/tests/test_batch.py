@@ -7,6 +7,14 @@ import pytest
 import phugoid
 
 MODES = ("short_period", "phugoid", "aperiodic_roll", "dutch_roll", "spiral")
+QUANTITIES = (
+    "period_s",
+    "damping_ratio",
+    "natural_frequency_rad_s",
+    "half_amplitude_time_s",
+    "doubling_time_s",
+    "time_constant_s",
+)
 
 
 def grid():
@@ -33,11 +41,15 @@ def test_equals_modes_one_by_one(cruise, ce500):
             try:
                 mode = m[name]
             except KeyError:
-                assert np.isnan(b[f"{name}_period_s"][k])
+                # A mode the condition lacks (start-2 has no asymmetric data): every slot NaN.
+                assert np.isnan(b[f"{name}_eigenvalues"][k]).all()
+                for q in QUANTITIES:
+                    assert np.isnan(b[f"{name}_{q}"][k]), (name, q)
                 continue
             roots = b[f"{name}_eigenvalues"][k]
             assert np.array_equal(roots[: len(mode.eigenvalues)], mode.eigenvalues)
-            for q in ("period_s", "damping_ratio", "time_constant_s"):
+            assert np.isnan(roots[len(mode.eigenvalues) :]).all()
+            for q in QUANTITIES:
                 want = getattr(mode, q)
                 got = b[f"{name}_{q}"][k]
                 assert (np.isnan(got) and want is None) or got == want, (name, q)

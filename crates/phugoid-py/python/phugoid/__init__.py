@@ -599,6 +599,9 @@ class ModesBatch(Mapping[str, np.ndarray]):
     dutch_roll, spiral: λ, 1/s (η > 0 first; the second NaN for a single real root), and
     ``<mode>_period_s``, ``_damping_ratio``, ``_natural_frequency_rad_s``,
     ``_half_amplitude_time_s``, ``_doubling_time_s``, ``_time_constant_s`` (float64, n).
+
+    The arrays but ``valid`` are views of one buffer of the batch (about 530 bytes per row):
+    one of them kept alive keeps the whole buffer; ``np.array(b[key])`` copies a column out.
     """
 
     def __init__(self, arrays: Dict[str, np.ndarray]) -> None:
