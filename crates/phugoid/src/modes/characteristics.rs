@@ -82,9 +82,12 @@ fn half_or_double(xi: f64) -> (Option<f64>, Option<f64>) {
 /// ```
 pub fn oscillatory(lambda: C64) -> Characteristics {
     let (xi, eta) = (lambda.re, lambda.im.abs());
-    // abs(λ) by hypot: √(ξ² + η²) squared would underflow to 0 for |λ| < 1e-154 (ζ = inf)
-    // and overflow to inf for |λ| > 1e154 (ζ = 0).
-    let omega0 = xi.hypot(eta);
+    // abs(λ): √(ξ² + η²) where the sum of squares is a normal number (every mode of a real
+    // aircraft), else hypot: the squares underflow to 0 for |λ| < 1e-154 (ζ = inf) and
+    // overflow to inf for |λ| > 1e154 (ζ = 0). The two agree to an ulp or two; hypot costs
+    // about 40 instructions more per oscillatory mode of a sweep's row.
+    let squares = xi * xi + eta * eta;
+    let omega0 = if squares.is_normal() { squares.sqrt() } else { xi.hypot(eta) };
     let period = 2.0 * std::f64::consts::PI / eta;
     let (half, double) = half_or_double(xi);
     Characteristics {
