@@ -11,6 +11,9 @@ Usage:  python3 bench/peers/python_module.py [N]    (from anywhere; sets up benc
    - phugoid.modes_batch over a structured array of the varying fields (m, Cma, CZu) on the
      base condition: builds every condition (μc, μb, CL derived), both linear models, both
      eigen-decompositions, names the modes and their characteristics; all cores, GIL released.
+     Best of 3 calls, each releasing its result before the next, so that the next reuses its
+     output buffer (as any repeated sweep does); the process's first call, which maps fresh
+     output pages, is reported beside it.
    - numpy: np.linalg.eigvals / eig on the (2n, 4, 4) stack of the same A matrices (both
      motions, from phugoid.state_space; building the stack is not timed).
    - python-control: control.ss(A, B, C, D) + control.damp(sys) per condition and motion, in a
@@ -123,7 +126,9 @@ def main():
     # 1. Sweep ------------------------------------------------------------------------------
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 100_000
     grid = sweep_grid(np, base, n)
-    batch = phugoid.modes_batch(grid, base=base)
+    t = time.perf_counter()
+    batch = phugoid.modes_batch(grid, base=base)  # the process's first: fresh pages, thread start
+    t_ph_first = time.perf_counter() - t
     assert batch["valid"].all()
     t_ph = best(lambda: phugoid.modes_batch(grid, base=base))
     c_ph = best_cpu(lambda: phugoid.modes_batch(grid, base=base))
@@ -190,12 +195,14 @@ def main():
     print(f"   {'':62s} {'total s':>9s} {'us/condition':>13s}")
     for name, sec in [
         ("phugoid.modes_batch (all cores, both motions, named modes)", t_ph),
+        ("  the same, the process's first call (fresh output pages)", t_ph_first),
         ("numpy batched eigvals, (2n, 4, 4) stack", t_eigvals),
         ("numpy batched eig (values + vectors), (2n, 4, 4) stack", t_eig),
         (f"python-control ss + damp loop (from {m} conditions, scaled)", t_ctl),
     ]:
         print(f"   {name:62s} {sec:9.3f} {us(sec, n):13.2f}")
-    print(f"   ratio python-control loop / phugoid.modes_batch: {t_ctl / t_ph:8.1f}x   (goal >= 100x)")
+    print(f"   ratio python-control loop / phugoid.modes_batch: {t_ctl / t_ph:8.1f}x   (goal >= 100x; "
+          f"{t_ctl / t_ph_first:.1f}x against the first call)")
     print(f"   ratio numpy batched eig / phugoid.modes_batch:   {t_eig / t_ph:8.1f}x   (goal >= 5x)")
     print(f"   ratio numpy batched eigvals / phugoid.modes_batch: {t_eigvals / t_ph:6.1f}x")
     print(f"   CPU time (all threads), us/condition: phugoid {us(c_ph, n):.2f}, numpy eig {us(c_eig, n):.2f}, "

@@ -7,6 +7,7 @@
 use crate::aircraft::{Field, PyCondition, Sweep};
 use crate::errors::value_error;
 use nalgebra::Complex;
+use numpy::ndarray::{Array1, s};
 use numpy::{PyArray1, PyReadonlyArray1};
 use phugoid::aircraft::Condition;
 use phugoid::modes::{self, C64, Characteristics, ConditionSummary, ModeName};
@@ -14,6 +15,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PySlice};
 use rayon::prelude::*;
+use std::sync::Mutex;
 
 /// `modes::analyse(condition)` as JSON (the library's serialization, the schema of
 /// docs/conventions.md "Library results as JSON").
@@ -71,7 +73,42 @@ const ROW_SLOTS: usize = 2 * (4 + 4 + 2 * MODES.len()) + MODES.len() * QUANTITIE
 /// then clears 2 MB at a time ahead of the writes, out of cache.
 struct Columns {
     valid: Vec<bool>,
+    /// At least `ROW_SLOTS · n` slots (more when it is the reused spare of a larger batch).
     data: Vec<f64>,
+}
+
+/// The largest output buffer kept for reuse, bytes (2.4 · 10⁵ rows).
+const SPARE_LIMIT: usize = 128 << 20;
+
+/// The buffer of the last batch whose arrays were all released, kept (up to [`SPARE_LIMIT`])
+/// for the next batch, which then writes into pages already mapped instead of 53 MB of fresh
+/// ones per 10⁵ rows: the kernel's first touch of fresh pages (a fault and a clearing per
+/// 4 kB) and the unmapping were about a sixth of a batch's wall time on two cores
+/// (bench/runs/2026-12-24-shared-2core, third round). One buffer at most, so an idle process
+/// keeps at most that much; the contents are never read, only overwritten.
+static SPARE: Mutex<Option<Vec<f64>>> = Mutex::new(None);
+
+/// The memory of one batch's output arrays: the numpy base object of their views. When the
+/// last of them is released the buffer becomes the [`SPARE`] (if it is not larger than
+/// [`SPARE_LIMIT`] and not smaller than the spare already kept).
+#[pyclass(frozen, module = "phugoid._phugoid")]
+struct BatchBuffer {
+    data: Array1<f64>,
+}
+
+impl Drop for BatchBuffer {
+    fn drop(&mut self) {
+        let data = std::mem::take(&mut self.data).into_raw_vec_and_offset().0;
+        if std::mem::size_of_val(data.as_slice()) > SPARE_LIMIT {
+            return;
+        }
+        let Ok(mut spare) = SPARE.lock() else { return };
+        if spare.as_ref().is_none_or(|s| s.len() <= data.len()) {
+            let previous = spare.replace(data);
+            drop(spare);
+            drop(previous);
+        }
+    }
 }
 
 /// The columns of a batch of `n` rows in the buffer, in order: (name, f64 slots per row,
@@ -106,17 +143,24 @@ struct Block<'a> {
 }
 
 impl Columns {
+    /// The columns of `n` rows, in the spare buffer if it is large enough (see [`SPARE`]),
+    /// else in a fresh zeroed one (calloc: pages from the kernel, not written here). Either
+    /// way every slot of the first `ROW_SLOTS · n` is then written once by its row's task.
     fn new(n: usize) -> Columns {
-        // Zeroed (calloc: fresh pages from the kernel, not written here); every slot is then
-        // written once by its row's task.
-        Columns { valid: vec![false; n], data: vec![0.0; ROW_SLOTS * n] }
+        let len = ROW_SLOTS * n;
+        let spare = SPARE.lock().ok().and_then(|mut s| s.take());
+        let data = match spare {
+            Some(d) if d.len() >= len => d,
+            _ => vec![0.0; len],
+        };
+        Columns { valid: vec![false; n], data }
     }
 
     /// The columns cut into blocks of [`BLOCK`] rows.
     fn blocks(&mut self) -> Vec<Block<'_>> {
         let n = self.valid.len();
         let mut columns = Vec::with_capacity(2 + MODES.len() * (1 + QUANTITIES.len()));
-        let mut rest = self.data.as_mut_slice();
+        let mut rest = &mut self.data[..ROW_SLOTS * n];
         for (_, slots, _) in layout() {
             let (column, tail) = rest.split_at_mut(slots * n);
             columns.push(column.chunks_mut(slots * BLOCK));
@@ -210,7 +254,16 @@ where
     });
     let d = PyDict::new(py);
     d.set_item("valid", PyArray1::from_vec(py, valid))?;
-    let buffer = PyArray1::from_vec(py, data).into_any();
+    let len = ROW_SLOTS * n;
+    let owner = Bound::new(py, BatchBuffer { data: Array1::from_vec(data) })?;
+    // SAFETY: the array views `owner`'s data, and `owner` is its base object, which numpy
+    // keeps alive as long as the array or any view of it; a `BatchBuffer` never touches its
+    // data (frozen: no method changes it) until it is dropped, so it is neither moved nor
+    // reallocated while viewed.
+    let buffer = unsafe {
+        PyArray1::borrow_from_array(&owner.get().data.slice(s![..len]), owner.clone().into_any())
+    }
+    .into_any();
     let mut offset = 0;
     for (name, slots, complex) in layout() {
         let column =

@@ -92,6 +92,55 @@ def test_invalid_rows_are_nan(cruise):
     assert not np.isnan(b["symmetric_eigenvalues"][[0, 2]]).any()
 
 
+def test_a_reused_buffer_is_overwritten_in_every_slot(cruise, ce500):
+    # A released batch's buffer is reused by the next (the module keeps one spare): a batch of
+    # all-valid rows, released, then a smaller one with an invalid row and a condition without
+    # asymmetric data must hold exactly modes()' numbers and NaN, never the first one's values.
+    g = np.zeros(3000, dtype=[("m", "f8")])
+    g["m"] = np.linspace(3500.0, 6500.0, 3000)
+    first = phugoid.modes_batch(g, base=cruise)
+    assert first["valid"].all()
+    del first
+    start2 = ce500.condition("start-2")
+    conditions = [start2, cruise.replace(m=5000.0)]
+    b = phugoid.modes_batch(conditions)
+    for k, c in enumerate(conditions):
+        m = phugoid.modes(c)
+        assert np.array_equal(b["symmetric_eigenvalues"][k], m.symmetric.eigenvalues)
+        assert np.array_equal(b["phugoid_period_s"][k], m["phugoid"].period_s)
+    assert np.isnan(b["asymmetric_eigenvalues"][0]).all()
+    for name in ("aperiodic_roll", "dutch_roll", "spiral"):
+        assert np.isnan(b[f"{name}_eigenvalues"][0]).all()
+        assert np.isnan(b[f"{name}_damping_ratio"][0])
+    bad = phugoid.modes_batch({"m": np.array([-1.0, 4000.0])}, base=cruise)
+    assert bad["valid"].tolist() == [False, True]
+    for key, column in bad.items():
+        if key != "valid":
+            assert np.isnan(column[0]).all(), key
+
+
+def test_live_batches_do_not_share_memory(cruise):
+    # Only a released batch's buffer is reused: two batches alive at once, or one column kept
+    # after its batch was dropped, keep their own numbers while later batches run.
+    g = grid()
+    a = phugoid.modes_batch(g, base=cruise)
+    kept = phugoid.modes_batch(g[:4], base=cruise)["phugoid_period_s"]
+    want_a = {k: np.array(v) for k, v in a.items()}
+    want_kept = np.array(kept)
+    g2 = grid()
+    g2["m"] *= 1.3
+    b = phugoid.modes_batch(g2, base=cruise)
+    c = phugoid.modes_batch(g2[:4], base=cruise)
+    assert not np.array_equal(b["phugoid_period_s"], want_a["phugoid_period_s"])
+    for key in a:
+        assert np.array_equal(a[key], want_a[key], equal_nan=key != "valid"), key
+        if key != "valid":
+            assert not np.shares_memory(a[key], b[key]), key
+            assert not np.shares_memory(a[key], c[key]), key
+    assert np.array_equal(kept, want_kept)
+    assert not np.shares_memory(kept, c["phugoid_period_s"])
+
+
 def test_errors(cruise):
     with pytest.raises(TypeError):
         phugoid.modes_batch(grid())

@@ -602,6 +602,8 @@ class ModesBatch(Mapping[str, np.ndarray]):
 
     The arrays but ``valid`` are views of one buffer of the batch (about 530 bytes per row):
     one of them kept alive keeps the whole buffer; ``np.array(b[key])`` copies a column out.
+    Once every array of a batch is released, the module keeps its buffer (up to 128 MiB) for
+    the next batch to write into.
     """
 
     def __init__(self, arrays: Dict[str, np.ndarray]) -> None:
