@@ -61,16 +61,16 @@ const BLOCK: usize = 256;
 /// pairs, then the 5 × 6 characteristics.
 const ROW_SLOTS: usize = 2 * (4 + 4 + 2 * MODES.len()) + MODES.len() * QUANTITIES.len();
 
-/// The output of a batch: one zeroed f64 buffer that every column is a run of (complex columns
-/// as interleaved (re, im) pairs, as numpy's complex128 lays them out), and the `valid` flags.
+/// The output of a batch: one f64 buffer that every column is a run of (complex columns as
+/// interleaved (re, im) pairs, as numpy's complex128 lays them out), and the `valid` flags.
 /// Each task writes every slot of its rows exactly once, straight from the library's result,
 /// and the columns become numpy views of the one buffer without a copy.
 ///
-/// One zeroed allocation, written once, rather than forty columns filled with NaN and then
-/// written: 9 % less CPU per row on one thread, 3 % less wall time on two cores
-/// (bench/runs/2026-12-24-shared-2core, the second round). Asking the kernel for transparent
-/// huge pages for it (2 MB faults instead of 4 kB ones) was tried and was slower: the kernel
-/// then clears 2 MB at a time ahead of the writes, out of cache.
+/// One buffer, written once, rather than forty columns filled with NaN and then written: 9 %
+/// less CPU per row on one thread, 3 % less wall time on two cores
+/// (bench/runs/2026-12-24-shared-2core, third round). Asking the kernel for transparent huge
+/// pages for it (2 MB faults instead of 4 kB ones) was tried and was slower: the kernel then
+/// clears 2 MB at a time ahead of the writes, out of cache.
 struct Columns {
     valid: Vec<bool>,
     /// At least `ROW_SLOTS · n` slots (more when it is the reused spare of a larger batch).
@@ -84,7 +84,7 @@ const SPARE_LIMIT: usize = 128 << 20;
 /// for the next batch, which then writes into pages already mapped instead of 53 MB of fresh
 /// ones per 10⁵ rows: the kernel's first touch of fresh pages (a fault and a clearing per
 /// 4 kB) and the unmapping were about a sixth of a batch's wall time on two cores
-/// (bench/runs/2026-12-24-shared-2core, third round). One buffer at most, so an idle process
+/// (bench/runs/2026-12-24-shared-2core, fourth round). One buffer at most, so an idle process
 /// keeps at most that much; the contents are never read, only overwritten.
 static SPARE: Mutex<Option<Vec<f64>>> = Mutex::new(None);
 
