@@ -19,6 +19,8 @@ Usage:  python3 bench/peers/python_module.py [N]    (from anywhere; sets up benc
    - python-control: control.ss(A, B, C, D) + control.damp(sys) per condition and motion, in a
      Python loop; timed on the first 2,000 conditions (4,000 models) and scaled to n, since
      the whole loop would take minutes.
+   The python-control ratio is also measured in five rounds that alternate one batch and one
+   pass of the loop, reported as median (min, max).
    Equal work: every condition's eight eigenvalues (sorted) of phugoid vs numpy, and of
    python-control's damp on its subset.
 2. Response: the Ce500 cruise, δe step +0.005 rad, 0-100 s at 0.01 s: phugoid.response (all
@@ -157,6 +159,18 @@ def main():
     t_ctl = t_ctl_subset * n / m
     c_ctl = best_cpu(control_loop, passes=2) * n / m
     poles = np.array(control_loop()).reshape(m, 2, 4)
+    # The same two measurements alternated, five rounds (a batch, then the python-control loop):
+    # the shared machine's speed drifts within seconds, which skews a ratio of two measurements
+    # taken apart; each round's ratio is of two measurements taken together.
+    interleaved = []
+    for _ in range(5):
+        t = time.perf_counter()
+        phugoid.modes_batch(grid, base=base)
+        t_batch = time.perf_counter() - t
+        t = time.perf_counter()
+        control_loop()
+        interleaved.append((time.perf_counter() - t) * n / m / t_batch)
+    interleaved.sort()
     diff_ctl = float((np.abs(srt(poles) - srt(ours[:m])) / np.abs(srt(ours[:m]))).max())
 
     # 2. Response ---------------------------------------------------------------------------
@@ -203,6 +217,8 @@ def main():
         print(f"   {name:62s} {sec:9.3f} {us(sec, n):13.2f}")
     print(f"   ratio python-control loop / phugoid.modes_batch: {t_ctl / t_ph:8.1f}x   (goal >= 100x; "
           f"{t_ctl / t_ph_first:.1f}x against the first call)")
+    print(f"   ratio python-control / phugoid, 5 alternated rounds: median {interleaved[2]:.1f}x "
+          f"(min {interleaved[0]:.1f}x, max {interleaved[-1]:.1f}x)")
     print(f"   ratio numpy batched eig / phugoid.modes_batch:   {t_eig / t_ph:8.1f}x   (goal >= 5x)")
     print(f"   ratio numpy batched eigvals / phugoid.modes_batch: {t_eigvals / t_ph:6.1f}x")
     print(f"   CPU time (all threads), us/condition: phugoid {us(c_ph, n):.2f}, numpy eig {us(c_eig, n):.2f}, "
