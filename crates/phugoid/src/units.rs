@@ -25,6 +25,56 @@ pub const FT_M: f64 = 0.3048;
 /// Metres per second per knot (1852 m per hour, exact).
 pub const KT_M_S: f64 = 1852.0 / 3600.0;
 
+/// Why a value with a unit could not be read. Each message names the text as given (and, for
+/// an unknown unit, the units that are accepted), one line, as clap prints it under the
+/// argument.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum UnitError {
+    /// The number part is not a number.
+    #[error("'{text}' is not a number")]
+    NotANumber {
+        /// The value as given.
+        text: String,
+    },
+    /// The number part is NaN or infinite.
+    #[error("'{text}' is not a finite number")]
+    NotFinite {
+        /// The value as given.
+        text: String,
+    },
+    /// A negative flight level.
+    #[error("'{text}' is negative: a flight level is FL0 or above")]
+    NegativeFlightLevel {
+        /// The value as given.
+        text: String,
+    },
+    /// A negative value of a quantity that has no sign (a speed, an altitude, a time, …).
+    #[error("'{text}' is negative")]
+    Negative {
+        /// The value as given.
+        text: String,
+    },
+    /// A suffix that is not a unit of the quantity.
+    #[error("unknown {quantity} unit '{suffix}' in '{text}': use {accepted}")]
+    UnknownUnit {
+        /// The quantity ("speed", "altitude", …).
+        quantity: &'static str,
+        /// The suffix as given.
+        suffix: String,
+        /// The value as given.
+        text: String,
+        /// The accepted units as a list ("m/s, kt, km/h, ft/s or mph").
+        accepted: String,
+    },
+    /// A finite number whose SI value overflows.
+    #[error("'{text}' is too large")]
+    TooLarge {
+        /// The value as given.
+        text: String,
+    },
+}
+
 /// One unit: the symbols users may write (the first is how it prints) and its size in SI.
 #[derive(Debug, Clone, Copy)]
 pub struct Unit {
@@ -170,10 +220,11 @@ fn sig6(x: f64) -> String {
     crate::number::sig(x, 6)
 }
 
-/// A finite number, or a message naming the text.
-fn number(text: &str, whole: &str) -> Result<f64, String> {
-    let x: f64 = text.trim().parse().map_err(|_| format!("'{whole}' is not a number"))?;
-    if x.is_finite() { Ok(x) } else { Err(format!("'{whole}' is not a finite number")) }
+/// A finite number, or an error naming the whole text.
+fn number(text: &str, whole: &str) -> Result<f64, UnitError> {
+    let x: f64 =
+        text.trim().parse().map_err(|_| UnitError::NotANumber { text: whole.to_owned() })?;
+    if x.is_finite() { Ok(x) } else { Err(UnitError::NotFinite { text: whole.to_owned() }) }
 }
 
 /// Split "120kt" into ("120", "kt"): the number is the longest prefix of digits, signs,
@@ -188,16 +239,17 @@ fn split_unit(text: &str) -> (&str, &str) {
 
 /// Read `text` as a value of `kind`; a bare number is in the unit whose symbol is `bare`.
 ///
-/// Errors are one-line messages for clap ("unknown speed unit 'knots' in '120knots': use m/s,
-/// kt, km/h, ft/s or mph").
-pub fn parse(text: &str, kind: &Kind, bare: &'static str) -> Result<Value, String> {
+/// # Errors
+/// [`UnitError`], whose messages are one line for clap ("unknown speed unit 'knots' in
+/// '120knots': use m/s, kt, km/h, ft/s or mph").
+pub fn parse(text: &str, kind: &Kind, bare: &'static str) -> Result<Value, UnitError> {
     let trimmed = text.trim();
     if kind.name == ALTITUDE.name
         && let Some(level) = trimmed.strip_prefix("FL").or_else(|| trimmed.strip_prefix("fl"))
     {
         let given = number(level, text)?;
         if given < 0.0 {
-            return Err(format!("'{text}' is negative: a flight level is FL0 or above"));
+            return Err(UnitError::NegativeFlightLevel { text: text.to_owned() });
         }
         let si = geometric_altitude_m(given * 100.0 * FT_M);
         return Ok(Value { si, given, unit: "FL", bare: false });
@@ -205,7 +257,7 @@ pub fn parse(text: &str, kind: &Kind, bare: &'static str) -> Result<Value, Strin
     let (digits, suffix) = split_unit(trimmed);
     let given = number(digits, text)?;
     if !kind.signed && given < 0.0 {
-        return Err(format!("'{text}' is negative"));
+        return Err(UnitError::Negative { text: text.to_owned() });
     }
     let (unit, is_bare) = if suffix.is_empty() {
         let unit = kind.units.iter().find(|u| u.symbol() == bare).expect("bare unit in table");
@@ -217,68 +269,69 @@ pub fn parse(text: &str, kind: &Kind, bare: &'static str) -> Result<Value, Strin
             let names: Vec<&str> = kind.units.iter().map(Unit::symbol).collect();
             let (last, rest) = names.split_last().expect("units");
             let extra = if kind.name == ALTITUDE.name { ", or FLnnn" } else { "" };
-            format!(
-                "unknown {} unit '{suffix}' in '{text}': use {} or {last}{extra}",
-                kind.name,
-                rest.join(", ")
-            )
+            UnitError::UnknownUnit {
+                quantity: kind.name,
+                suffix: suffix.to_owned(),
+                text: text.to_owned(),
+                accepted: format!("{} or {last}{extra}", rest.join(", ")),
+            }
         })?;
         (unit, false)
     };
     let si = given * unit.si;
     if !si.is_finite() {
-        return Err(format!("'{text}' is too large"));
+        return Err(UnitError::TooLarge { text: text.to_owned() });
     }
     Ok(Value { si, given, unit: unit.symbol(), bare: is_bare })
 }
 
 /// clap value parser: a speed, bare number m/s.
-pub fn speed_arg(text: &str) -> Result<Value, String> {
+pub fn speed_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &SPEED, "m/s")
 }
 
 /// clap value parser: a geometric altitude, bare number m.
-pub fn altitude_arg(text: &str) -> Result<Value, String> {
+pub fn altitude_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &ALTITUDE, "m")
 }
 
 /// clap value parser: an angle, bare number deg (Euler angles).
-pub fn angle_deg(text: &str) -> Result<Value, String> {
+pub fn angle_deg(text: &str) -> Result<Value, UnitError> {
     parse(text, &ANGLE, "deg")
 }
 
 /// clap value parser: an angle, bare number rad (control amplitudes, `response --input`).
-pub fn angle_rad(text: &str) -> Result<Value, String> {
+pub fn angle_rad(text: &str) -> Result<Value, UnitError> {
     parse(text, &ANGLE, "rad")
 }
 
 /// clap value parser: a force, bare number N.
-pub fn force_arg(text: &str) -> Result<Value, String> {
+pub fn force_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &FORCE, "N")
 }
 
 /// clap value parser: a length, bare number m.
-pub fn length_arg(text: &str) -> Result<Value, String> {
+pub fn length_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &LENGTH, "m")
 }
 
 /// clap value parser: an angular rate, bare number rad/s.
-pub fn angular_rate_arg(text: &str) -> Result<Value, String> {
+pub fn angular_rate_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &ANGULAR_RATE, "rad/s")
 }
 
 /// clap value parser: a signed speed (a wind component), bare number m/s.
-pub fn signed_speed_arg(text: &str) -> Result<Value, String> {
+pub fn signed_speed_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &SIGNED_SPEED, "m/s")
 }
 
 /// clap value parser: an angular rate, bare number deg/s (turn and pitch rates).
-pub fn rate_deg_s(text: &str) -> Result<Value, String> {
+pub fn rate_deg_s(text: &str) -> Result<Value, UnitError> {
     parse(text, &ANGULAR_RATE, "deg/s")
 }
 
 /// clap value parser: a time, bare number s.
-pub fn time_arg(text: &str) -> Result<Value, String> {
+pub fn time_arg(text: &str) -> Result<Value, UnitError> {
     parse(text, &TIME, "s")
 }
 
@@ -338,9 +391,16 @@ mod tests {
     #[test]
     fn unknown_units_and_non_numbers_are_refused_by_name() {
         let e = parse("120knots", &SPEED, "m/s").unwrap_err();
+        assert!(
+            matches!(&e, UnitError::UnknownUnit { quantity: "speed", suffix, .. } if suffix == "knots")
+        );
+        let e = e.to_string();
         assert!(e.contains("'knots'") && e.contains("kt"), "{e}");
-        assert!(parse("-5kt", &SPEED, "m/s").unwrap_err().contains("negative"));
-        assert!(parse("3mi", &ALTITUDE, "m").unwrap_err().contains("FLnnn"));
+        assert_eq!(
+            parse("-5kt", &SPEED, "m/s").unwrap_err(),
+            UnitError::Negative { text: "-5kt".into() }
+        );
+        assert!(parse("3mi", &ALTITUDE, "m").unwrap_err().to_string().contains("FLnnn"));
         // 1 km = 1000 m by definition.
         assert_eq!(parse("11km", &ALTITUDE, "ft").unwrap().si, 11_000.0);
         assert_eq!(parse("-0.5 km", &LENGTH, "m").unwrap().si, -500.0);
@@ -348,8 +408,19 @@ mod tests {
             assert!(parse(bad, &SPEED, "m/s").is_err(), "{bad}");
         }
         assert!(parse("1e308ft", &ALTITUDE, "m").is_ok());
-        assert!(parse("1e308min", &TIME, "s").unwrap_err().contains("too large"));
-        assert!(parse("FL-10", &ALTITUDE, "m").unwrap_err().contains("negative"));
+        assert!(parse("1e308min", &TIME, "s").unwrap_err().to_string().contains("too large"));
+        assert_eq!(
+            parse("FL-10", &ALTITUDE, "m").unwrap_err(),
+            UnitError::NegativeFlightLevel { text: "FL-10".into() }
+        );
+        assert_eq!(
+            parse("1e400kt", &SPEED, "m/s").unwrap_err(),
+            UnitError::NotFinite { text: "1e400kt".into() }
+        );
+        assert_eq!(
+            parse("1.2.3m/s", &SPEED, "m/s").unwrap_err(),
+            UnitError::NotANumber { text: "1.2.3m/s".into() }
+        );
     }
 
     /// Forces by the definitions of the kilonewton and the pound-force (0.45359237 kg ×
@@ -367,7 +438,7 @@ mod tests {
         assert!((si("3deg/s", &ANGULAR_RATE, "rad/s") - 3f64.to_radians()).abs() < 1e-15);
         assert_eq!(si("0.05", &ANGULAR_RATE, "rad/s"), 0.05);
         assert!((si("-15kt", &SIGNED_SPEED, "m/s") + 15.0 * KT_M_S).abs() < 1e-12);
-        let e = parse("3lb", &FORCE, "N").unwrap_err();
+        let e = parse("3lb", &FORCE, "N").unwrap_err().to_string();
         assert!(e.contains("unknown force unit 'lb'") && e.contains("N, kN or lbf"), "{e}");
         assert!(parse("1e400N", &FORCE, "N").is_err());
     }

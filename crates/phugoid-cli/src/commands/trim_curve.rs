@@ -62,7 +62,8 @@ pub fn speed_range(text: &str) -> Result<(f64, f64), String> {
     let suffix: String = suffix.chars().rev().collect();
     let low_has_unit = low.trim().chars().last().is_some_and(|c| !c.is_ascii_digit() && c != '.');
     let low = if low_has_unit { low.to_string() } else { format!("{}{suffix}", low.trim()) };
-    let (a, b) = (units::speed_arg(&low)?.si, units::speed_arg(high)?.si);
+    let speed = |t: &str| units::speed_arg(t).map(|v| v.si).map_err(|e| e.to_string());
+    let (a, b) = (speed(&low)?, speed(high)?);
     if !(a > 0.0 && b > a) {
         return Err(format!("'{text}': need 0 < LOW < HIGH"));
     }

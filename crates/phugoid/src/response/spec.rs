@@ -74,13 +74,15 @@ pub enum InputSpecError {
 /// How one field is read, from the unit in its name ("AMP [rad]", "START [s]", ...).
 fn field_value(text: &str, what: &str) -> Result<f64, InputSpecError> {
     let error = |reason: String| InputSpecError::Field { field: what.to_owned(), reason };
-    let read = |parse: fn(&str) -> Result<units::Value, String>| parse(text).map(|v| v.si);
+    let read = |parse: fn(&str) -> Result<units::Value, units::UnitError>| {
+        parse(text).map(|v| v.si).map_err(|e| error(e.to_string()))
+    };
     if what.ends_with("[rad]") {
-        read(units::angle_rad).map_err(error)
+        read(units::angle_rad)
     } else if what.ends_with("[s]") {
-        read(units::time_arg).map_err(error)
+        read(units::time_arg)
     } else if what.ends_with("[m/s]") {
-        read(units::speed_arg).map_err(error)
+        read(units::speed_arg)
     } else {
         text.trim().parse::<f64>().map_err(|_| error(format!("'{text}' is not a number")))
     }
