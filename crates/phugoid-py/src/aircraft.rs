@@ -124,35 +124,19 @@ fn is_asymmetric_key(name: &str) -> bool {
 /// `base` with the `fields` set (in order; a later value of the same field wins), re-derived
 /// by the library's builder.
 pub fn apply(base: &Condition, fields: &[(Field, f64)]) -> Result<Condition, ConditionError> {
-    let mut b = base.to_builder();
-    if fields.iter().any(|(f, _)| f.changes_steady_flight()) {
-        if base.density_source() == DensitySource::FromMuC {
-            // The density came from the printed μc: keep it as a given density.
-            b = b.density_kg_m3(base.density_kg_m3());
-        }
-        b = b.without_given_values();
-    }
+    let mut b = base_builder(base, fields.iter().map(|(f, _)| f));
     let mut sym: BTreeMap<&str, f64> = BTreeMap::new();
     let mut asym: BTreeMap<&str, f64> = BTreeMap::new();
     for &(f, v) in fields {
-        b = match f {
-            Field::Airspeed => b.airspeed_m_s(v),
-            Field::Mass => b.mass_kg(v),
-            Field::Density => b.density_kg_m3(v),
-            Field::Altitude => b.altitude_m(v),
-            Field::Theta0 => b.theta0_rad(v),
-            Field::Alpha0 => b.alpha0_rad(v),
-            Field::Xcg => b.x_cg(v),
-            Field::Xref => b.x_ref(v),
+        match f {
             Field::Symmetric(k) => {
                 sym.insert(k, v);
-                b
             }
             Field::Asymmetric(k) => {
                 asym.insert(k, v);
-                b
             }
-        };
+            f => b = set(b, f, v),
+        }
     }
     if !sym.is_empty() {
         let Some(s) = base.symmetric.as_ref() else {
@@ -203,14 +187,7 @@ pub struct Sweep {
 impl Sweep {
     /// The sweep over `base` setting `fields`, in order, in every row.
     pub fn new(base: &Condition, fields: &[Field]) -> Sweep {
-        let mut builder = base.to_builder();
-        if fields.iter().any(|f| f.changes_steady_flight()) {
-            if base.density_source() == DensitySource::FromMuC {
-                // As in `apply`: the density came from the printed μc, keep it as given.
-                builder = builder.density_kg_m3(base.density_kg_m3());
-            }
-            builder = builder.without_given_values();
-        }
+        let builder = base_builder(base, fields.iter());
         let targets: Vec<Target> = fields
             .iter()
             .map(|&f| match f {
@@ -295,6 +272,25 @@ fn first_bad(
     mut key_values: impl Iterator<Item = (&'static str, f64)>,
 ) -> Option<(&'static str, f64)> {
     key_values.find(|(_, x)| !x.is_finite())
+}
+
+/// The builder that `fields` are set on over `base`: the base's, with its printed values
+/// dropped when a field changes the steady flight (so that μc, μb, CL, CX0 and CZ0 are
+/// re-derived), and a density that came from the printed μc kept as a given density.
+fn base_builder<'a>(
+    base: &Condition,
+    mut fields: impl Iterator<Item = &'a Field>,
+) -> phugoid::aircraft::ConditionBuilder {
+    let b = base.to_builder();
+    if !fields.any(|f| f.changes_steady_flight()) {
+        return b;
+    }
+    let b = if base.density_source() == DensitySource::FromMuC {
+        b.density_kg_m3(base.density_kg_m3())
+    } else {
+        b
+    };
+    b.without_given_values()
 }
 
 /// `b` with the primary value `f` set to `v` (a table field is not a builder setter).

@@ -361,13 +361,7 @@ fn section_table(
     for &(section, name, x) in values {
         let key = keys.iter().find(|k| k.section == section && k.name == name);
         let (quantity, unit) = key.map_or((name.to_string(), ""), |k| (label(k), k.unit));
-        let table = match section {
-            Section::Elevator => "statics.elevator",
-            Section::Aileron => "lateral_controls.aileron",
-            Section::Rudder => "lateral_controls.rudder",
-            Section::LateralControls => "lateral_controls",
-            _ => "statics",
-        };
+        let table = section.header().trim_matches(['[', ']']);
         let unit = if unit.is_empty() { "-" } else { unit };
         t.row([quantity, table.to_string(), name.to_string(), format!("{x}"), unit.to_string()]);
     }

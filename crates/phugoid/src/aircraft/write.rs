@@ -132,14 +132,9 @@ fn write_tables(out: &mut String, values: &[(Section, &str, f64)]) {
     let mut table = None;
     for &(section, key, x) in values {
         if table != Some(section) {
-            let header = match section {
-                Section::Elevator => Some("statics.elevator"),
-                Section::Aileron => Some("lateral_controls.aileron"),
-                Section::Rudder => Some("lateral_controls.rudder"),
-                _ => None,
-            };
-            if let Some(h) = header {
-                let _ = writeln!(out, "\n[{h}]");
+            // The section's own header comes before its source; a sub-table's starts here.
+            if matches!(section, Section::Elevator | Section::Aileron | Section::Rudder) {
+                let _ = writeln!(out, "\n{}", section.header());
             }
             table = Some(section);
         }

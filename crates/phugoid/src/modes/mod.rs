@@ -257,6 +257,25 @@ impl fmt::Display for NonFinite {
     }
 }
 
+/// The eigenpairs of one motion's A_nd (λ in 1/s with the time scale l/V in s) and their named
+/// groups with the ambiguity: the steps [`motion_modes`] and [`summary::condition_summary`]
+/// share before each keeps what it needs.
+#[inline]
+pub(crate) fn decompose_and_identify(
+    motion: Motion,
+    a_nd: &Matrix4<f64>,
+    time_scale_s: f64,
+) -> Result<([Eigenpair; 4], identify::Groups), ModesError> {
+    let eigenpairs = eigen::EigenDecomposition::new(a_nd)
+        .map_err(|source| ModesError::Eigen { motion, source })?
+        .eigenpairs(time_scale_s);
+    let groups = match motion {
+        Motion::Symmetric => identify::symmetric_groups(&eigenpairs),
+        Motion::Asymmetric => identify::asymmetric_groups(&eigenpairs),
+    };
+    Ok((eigenpairs, groups))
+}
+
 /// Decompose, identify and characterise one motion from its A_nd.
 #[inline]
 fn motion_modes(
@@ -264,13 +283,7 @@ fn motion_modes(
     a_nd: &Matrix4<f64>,
     time_scale_s: f64,
 ) -> Result<MotionModes, ModesError> {
-    let eigenpairs = eigen::EigenDecomposition::new(a_nd)
-        .map_err(|source| ModesError::Eigen { motion, source })?
-        .eigenpairs(time_scale_s);
-    let (groups, ambiguity) = match motion {
-        Motion::Symmetric => identify::symmetric_groups(&eigenpairs),
-        Motion::Asymmetric => identify::asymmetric_groups(&eigenpairs),
-    };
+    let (eigenpairs, (groups, ambiguity)) = decompose_and_identify(motion, a_nd, time_scale_s)?;
     let mut modes = Vec::with_capacity(groups.len());
     for g in groups.iter() {
         let eigenvalues = g.indices.map(|i| eigenpairs[i].lambda);

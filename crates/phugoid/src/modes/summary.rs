@@ -11,8 +11,8 @@
 //! and is what a sweep over 10⁵ conditions (`phugoid.modes_batch`) needs per row.
 
 use super::characteristics::{self, Characteristics};
-use super::identify::{self, Ambiguity, ModeName, NamedGroup};
-use super::{C64, ModeRoots, ModesError, Motion, eigen};
+use super::identify::{Ambiguity, ModeName, NamedGroup};
+use super::{C64, ModeRoots, ModesError, Motion};
 use crate::aircraft::Condition;
 use nalgebra::Matrix4;
 use serde::{Serialize, Serializer};
@@ -105,13 +105,8 @@ fn motion_summary(
     a_nd: &Matrix4<f64>,
     time_scale_s: f64,
 ) -> Result<MotionSummary, ModesError> {
-    let eigenpairs = eigen::EigenDecomposition::new(a_nd)
-        .map_err(|source| ModesError::Eigen { motion, source })?
-        .eigenpairs(time_scale_s);
-    let (groups, ambiguity) = match motion {
-        Motion::Symmetric => identify::symmetric_groups(&eigenpairs),
-        Motion::Asymmetric => identify::asymmetric_groups(&eigenpairs),
-    };
+    let (eigenpairs, (groups, ambiguity)) =
+        super::decompose_and_identify(motion, a_nd, time_scale_s)?;
     let mut out = MotionSummary {
         motion,
         time_scale_s,
