@@ -53,8 +53,10 @@ const QUANTITIES: [Quantity; 6] = [
 
 const NAN_C: C64 = Complex { re: f64::NAN, im: f64::NAN };
 
-/// Rows per task: small enough that two cores share a batch evenly, large enough that the
-/// split costs nothing (a few hundred tasks for 10⁵ rows).
+/// Rows per task: small enough that two cores share a batch evenly and that a task's
+/// [`Scratch`] (BLOCK · ROW_SLOTS · 8 bytes = 135 kB) stays in the core's L2 cache, large
+/// enough that the split costs nothing (a few hundred tasks for 10⁵ rows). 64 rows (34 kB,
+/// within L1) measured no faster (bench/runs/2026-12-24-shared-2core, seventh round).
 const BLOCK: usize = 256;
 
 /// f64 slots per row of the output: the 2 × 4 eigenvalues and the 5 × 2 mode roots as (re, im)
@@ -63,8 +65,9 @@ const ROW_SLOTS: usize = 2 * (4 + 4 + 2 * MODES.len()) + MODES.len() * QUANTITIE
 
 /// The output of a batch: one f64 buffer that every column is a run of (complex columns as
 /// interleaved (re, im) pairs, as numpy's complex128 lays them out), and the `valid` flags.
-/// Each task writes every slot of its rows exactly once, straight from the library's result,
-/// and the columns become numpy views of the one buffer without a copy.
+/// Each task writes every slot of its rows into its [`Scratch`] block, straight from the
+/// library's result, then copies that block out column by column; the columns become numpy
+/// views of the one buffer without a further copy.
 ///
 /// One buffer, written once, rather than forty columns filled with NaN and then written: 9 %
 /// less CPU per row on one thread, 3 % less wall time on two cores
@@ -111,20 +114,53 @@ impl Drop for BatchBuffer {
     }
 }
 
-/// The columns of a batch of `n` rows in the buffer, in order: (name, f64 slots per row,
-/// complex). Complex columns hold `slots / 2` complex numbers per row.
+/// The columns of a batch in the buffer, in order: (name, f64 slots per row, complex). Complex
+/// columns hold `slots / 2` complex numbers per row.
 fn layout() -> Vec<(String, usize, bool)> {
-    let mut out = vec![
-        ("symmetric_eigenvalues".to_string(), 8, true),
-        ("asymmetric_eigenvalues".to_string(), 8, true),
-    ];
+    let mut names = vec!["symmetric_eigenvalues".to_string(), "asymmetric_eigenvalues".to_string()];
     for mode in MODES {
-        out.push((format!("{}_eigenvalues", mode.as_str()), 4, true));
+        names.push(format!("{}_eigenvalues", mode.as_str()));
         for (name, _) in &QUANTITIES {
-            out.push((format!("{}_{name}", mode.as_str()), 1, false));
+            names.push(format!("{}_{name}", mode.as_str()));
         }
     }
-    debug_assert_eq!(out.iter().map(|c| c.1).sum::<usize>(), ROW_SLOTS);
+    names.into_iter().zip(column_slots()).map(|(name, slots)| (name, slots, slots > 1)).collect()
+}
+
+/// The f64 slots per row of each column of [`layout`], in its order: both motions' four
+/// eigenvalues, then per mode its two roots and its characteristics.
+fn column_slots() -> impl Iterator<Item = usize> {
+    let mode = std::iter::once(4).chain([1; QUANTITIES.len()]);
+    [8, 8].into_iter().chain(std::iter::repeat_n(mode, MODES.len()).flatten())
+}
+
+/// `data`, the columns of [`layout`] for `valid.len()` rows (each a run of slots · rows), and
+/// `valid` cut into blocks of `block` rows.
+fn cut<'a>(data: &'a mut [f64], valid: &'a mut [bool], block: usize) -> Vec<Block<'a>> {
+    let n = valid.len();
+    debug_assert_eq!(column_slots().sum::<usize>(), ROW_SLOTS);
+    debug_assert_eq!(data.len(), ROW_SLOTS * n);
+    let mut columns = Vec::with_capacity(2 + MODES.len() * (1 + QUANTITIES.len()));
+    let mut rest = data;
+    for slots in column_slots() {
+        let (column, tail) = rest.split_at_mut(slots * n);
+        columns.push(column.chunks_mut(slots * block));
+        rest = tail;
+    }
+    let mut next = |k: usize| columns[k].next().expect("as many blocks as rows");
+    let mut out = Vec::with_capacity(n.div_ceil(block));
+    let mut start = 0;
+    for valid in valid.chunks_mut(block) {
+        let len = valid.len();
+        let symmetric = next(0);
+        let asymmetric = next(1);
+        // Column 2 + k (1 + Q) is mode k's roots, the Q after it its characteristics.
+        let q = QUANTITIES.len();
+        let roots = std::array::from_fn(|k| next(2 + k * (1 + q)));
+        let values = std::array::from_fn(|j| next(2 + (j / q) * (1 + q) + 1 + j % q));
+        out.push(Block { start, valid, symmetric, asymmetric, roots, values });
+        start += len;
+    }
     out
 }
 
@@ -159,28 +195,30 @@ impl Columns {
     /// The columns cut into blocks of [`BLOCK`] rows.
     fn blocks(&mut self) -> Vec<Block<'_>> {
         let n = self.valid.len();
-        let mut columns = Vec::with_capacity(2 + MODES.len() * (1 + QUANTITIES.len()));
-        let mut rest = &mut self.data[..ROW_SLOTS * n];
-        for (_, slots, _) in layout() {
-            let (column, tail) = rest.split_at_mut(slots * n);
-            columns.push(column.chunks_mut(slots * BLOCK));
-            rest = tail;
-        }
-        let mut next = |k: usize| columns[k].next().expect("as many blocks as rows");
-        let mut out = Vec::with_capacity(n.div_ceil(BLOCK));
-        let mut start = 0;
-        for valid in self.valid.chunks_mut(BLOCK) {
-            let len = valid.len();
-            let symmetric = next(0);
-            let asymmetric = next(1);
-            // Column 2 + k (1 + Q) is mode k's roots, the Q after it its characteristics.
-            let q = QUANTITIES.len();
-            let roots = std::array::from_fn(|k| next(2 + k * (1 + q)));
-            let values = std::array::from_fn(|j| next(2 + (j / q) * (1 + q) + 1 + j % q));
-            out.push(Block { start, valid, symmetric, asymmetric, roots, values });
-            start += len;
-        }
-        out
+        cut(&mut self.data[..ROW_SLOTS * n], &mut self.valid, BLOCK)
+    }
+}
+
+/// One task's rows before they go to [`Columns`]: a block of [`BLOCK`] rows laid out as the
+/// columns are, small enough to stay in the core's cache. A row's 38 columns lie far apart in
+/// the output buffer, so writing rows there directly is 38 interleaved streams of 8- and
+/// 16-byte stores into lines not in cache; written here and then copied out one column at a
+/// time, each column's run of the block is one sequential copy. That is 10 % less CPU per
+/// row on one thread for 400 more instructions (the copy), and 10-15 % less wall time on two
+/// cores (bench/runs/2026-12-24-shared-2core, seventh round).
+struct Scratch {
+    valid: Vec<bool>,
+    data: Vec<f64>,
+}
+
+impl Scratch {
+    fn new() -> Scratch {
+        Scratch { valid: vec![false; BLOCK], data: vec![0.0; ROW_SLOTS * BLOCK] }
+    }
+
+    /// The scratch as one block of [`BLOCK`] rows.
+    fn block(&mut self) -> Block<'_> {
+        cut(&mut self.data, &mut self.valid, BLOCK).pop().expect("one block")
     }
 }
 
@@ -194,6 +232,25 @@ fn put<const N: usize>(slots: &mut [f64], z: [C64; N]) {
 }
 
 impl Block<'_> {
+    /// Every f64 column of the block, in one fixed order (the same for every block).
+    fn columns(&mut self) -> impl Iterator<Item = &mut [f64]> {
+        [&mut *self.symmetric, &mut *self.asymmetric]
+            .into_iter()
+            .chain(self.roots.iter_mut().map(|c| &mut **c))
+            .chain(self.values.iter_mut().map(|c| &mut **c))
+    }
+
+    /// Rows `0..self.valid.len()` of `rows` (a block of at least as many rows) copied into
+    /// this block, one column at a time.
+    fn copy_from(&mut self, rows: &mut Block<'_>) {
+        let n = self.valid.len();
+        self.valid.copy_from_slice(&rows.valid[..n]);
+        for (to, from) in self.columns().zip(rows.columns()) {
+            let len = to.len();
+            to.copy_from_slice(&from[..len]);
+        }
+    }
+
     /// Row `start + i` from the modes of its condition: every slot of the row, NaN where a
     /// motion, a mode or the whole row (an error: `valid = False`) has no value.
     fn write(&mut self, i: usize, modes: Option<&ConditionSummary>) {
@@ -247,13 +304,17 @@ where
 {
     let Columns { valid, data } = py.detach(|| {
         let mut columns = Columns::new(n);
-        columns.blocks().into_par_iter().for_each(|mut b| {
-            let mut summary = ConditionSummary { symmetric: None, asymmetric: None };
-            for i in 0..b.valid.len() {
-                let ok = modes(b.start + i, &mut summary);
-                b.write(i, ok.then_some(&summary));
-            }
-        });
+        columns.blocks().into_par_iter().for_each_init(
+            || (Scratch::new(), ConditionSummary { symmetric: None, asymmetric: None }),
+            |(scratch, summary), mut b| {
+                let mut rows = scratch.block();
+                for i in 0..b.valid.len() {
+                    let ok = modes(b.start + i, summary);
+                    rows.write(i, ok.then_some(&*summary));
+                }
+                b.copy_from(&mut rows);
+            },
+        );
         columns
     });
     let d = PyDict::new(py);

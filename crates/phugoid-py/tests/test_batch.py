@@ -85,6 +85,28 @@ def test_structured_array_equals_replaced_conditions(cruise):
     assert np.array_equal(mapping["phugoid_period_s"], by_fields["phugoid_period_s"])
 
 
+def test_rows_across_task_blocks_are_their_own_conditions(cruise):
+    # The batch runs in tasks of 256 rows, each written to a scratch block and then copied out
+    # column by column: 600 rows (two full blocks and a short one) with invalid rows at the
+    # blocks' edges must each hold the numbers of modes() of their own condition, or NaN.
+    n = 600
+    mass = np.linspace(3500.0, 6500.0, n)
+    bad = [0, 255, 256, 511, 512, 599]
+    mass[bad] = -1.0
+    b = phugoid.modes_batch({"m": mass}, base=cruise)
+    assert np.flatnonzero(~b["valid"]).tolist() == bad
+    for k in range(n):
+        if k in bad:
+            assert np.isnan(b["symmetric_eigenvalues"][k]).all()
+            assert np.isnan(b["spiral_time_constant_s"][k])
+            continue
+        m = phugoid.modes(cruise.replace(m=mass[k]))
+        assert np.array_equal(b["symmetric_eigenvalues"][k], m.symmetric.eigenvalues), k
+        assert np.array_equal(b["asymmetric_eigenvalues"][k], m.asymmetric.eigenvalues), k
+        assert b["phugoid_period_s"][k] == m["phugoid"].period_s, k
+        assert b["spiral_time_constant_s"][k] == m["spiral"].time_constant_s, k
+
+
 def test_invalid_rows_are_nan(cruise):
     b = phugoid.modes_batch({"m": np.array([4000.0, -1.0, 5000.0])}, base=cruise)
     assert b["valid"].tolist() == [True, False, True]
