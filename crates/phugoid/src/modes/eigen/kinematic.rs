@@ -118,7 +118,7 @@ pub(super) fn eigenvector(
 /// reads −λ v_I + a_IJ v_J = 0, so v_J = (λ/a_IJ) v_I exactly (no division by λ, which may be
 /// 0). Substituted into the other three rows, column J folds into column I: B = the rows r ≠ I
 /// and columns c ≠ J of A − λI, with B_rI = a_rI + (A − λI)_rJ λ/a_IJ. The null vector of the
-/// singular 3×3 B ([`null_vector::null_vector3`], the largest cross product of two rows) gives
+/// singular 3×3 B ([`null_vector::null_vector3`], the cross product of two rows well apart) gives
 /// v_c (c ≠ J), and v_J follows. Real arithmetic for a real λ. `I`, `J` are constants so that
 /// every index below is one.
 fn eigenvector_reduced<const I: usize, const J: usize>(

@@ -39,8 +39,9 @@
 //!    complex otherwise; one per conjugate pair, the other member its conjugate), by Gaussian
 //!    elimination with complete pivoting, the smallest pivot being the one λ makes zero. With a
 //!    kinematic row (I, J), that row gives v_J = (λ/a_IJ) v_I and leaves a singular 3×3, whose
-//!    null vector is the largest of the cross products of two of its rows. Each vector is
-//!    scaled so that its largest component is exactly 1. **Residual check**:
+//!    null vector is the cross product of its first two rows when they are well apart (at
+//!    least 14.5° from parallel), else the largest of the cross products of two of its rows.
+//!    Each vector is scaled so that its largest component is exactly 1. **Residual check**:
 //!    every eigenpair must satisfy abs(A v − λ v) ≤ [`RESIDUAL_CHECK`]·abs(A)·abs(v) (Frobenius
 //!    and Euclidean norms), the normwise backward error of the pair; a backward-stable result
 //!    has about 1e-15, a root off by one part in 1e9 already fails. Any failure goes to step 7.

@@ -2,7 +2,7 @@
 //! elimination with complete pivoting, where after N − 1 pivot steps the remaining pivot is the
 //! one that λ makes (nearly) zero, so the null vector follows by back substitution with that
 //! unknown set to 1; for the 3×3 problem of a matrix with a kinematic row ([`null_vector3`],
-//! called from [`super::kinematic`]) as the largest cross product of two of its rows. Real
+//! called from [`super::kinematic`]) as the cross product of two of its rows well apart. Real
 //! arithmetic for a real λ, complex otherwise. The result is then scaled by [`normalise`] (or
 //! [`normalise_real`]) so that its largest component is exactly 1.
 
@@ -122,20 +122,35 @@ pub(super) fn normalise_real(v: [f64; 4]) -> Vector4<C64> {
     out
 }
 
+/// Of two rows r_i, r_j of [`null_vector3`], r_i × r_j is taken without looking at the other
+/// pairs when abs(r_i × r_j)² ≥ APART · abs(r_i)² abs(r_j)² (for real rows: when they are at
+/// least 14.5° from parallel). The rounding error of r_i × r_j relative to its size grows as
+/// 1/sin of that angle, so such a product is within 4 times the accuracy of the best pair's.
+const APART: f64 = 1.0 / 16.0;
+
 /// A null vector of a (numerically) singular 3×3 matrix (rows of `m`): the cross product of
 /// two of its rows, r_i × r_j, which the bilinear products r_i·(r_i × r_j) and r_j·(r_i × r_j)
 /// make orthogonal to both (for complex rows too: no conjugation), and so to the third row,
-/// which a singular matrix of rank 2 has in their span. Of the three pairs the one with the
-/// largest cross product is taken: its rows are the furthest from parallel (the others may be
-/// nearly so, their product then mostly rounding). A matrix of rank 1 (every cross product
-/// zero) has every row parallel to its largest row r: r × e_k is orthogonal to it, for e_k the
-/// unit vector of r's smallest component (so that r × e_k ≠ 0); a zero matrix gives e_2. Not
-/// normalised. Branch-free up to the rank test, and no division: cheaper than the complete
-/// pivoting of [`null_vector_real`] at N = 3, whose pivot positions are data-dependent indices
-/// (measured: bench/runs/2026-12-24-shared-2core).
+/// which a singular matrix of rank 2 has in their span. The product of the first two rows is
+/// taken when they are well apart ([`APART`]), as they are in the notes' state matrices; else,
+/// of the three pairs, the one with the largest cross product: its rows are the furthest from
+/// parallel (the others may be nearly so, their product then mostly rounding). A matrix of
+/// rank 1 (every cross product zero) has every row parallel to its largest row r: r × e_k is
+/// orthogonal to it, for e_k the unit vector of r's smallest component (so that r × e_k ≠ 0); a
+/// zero matrix gives e_2. Not normalised. No division, and no data-dependent index up to the
+/// rank test: cheaper than the complete pivoting of [`null_vector_real`] at N = 3, whose pivot
+/// positions are data-dependent indices (measured: bench/runs/2026-12-24-shared-2core). Taking
+/// the first pair when it is well apart rather than always computing all three products:
+/// 3.9 % less CPU per condition in the batch (seventh round there).
 #[inline(always)]
 pub(super) fn null_vector3<T: Field>(m: [[T; 3]; 3]) -> [T; 3] {
-    let c = [cross(&m[0], &m[1]), cross(&m[0], &m[2]), cross(&m[1], &m[2])];
+    let first = cross(&m[0], &m[1]);
+    let size = |v: &[T; 3]| v[0].abs2() + v[1].abs2() + v[2].abs2();
+    let n_first = size(&first);
+    if n_first > 0.0 && n_first >= APART * size(&m[0]) * size(&m[1]) {
+        return first;
+    }
+    let c = [first, cross(&m[0], &m[2]), cross(&m[1], &m[2])];
     let n = c.map(|v| v[0].abs2() + v[1].abs2() + v[2].abs2());
     let k = if n[0] >= n[1] && n[0] >= n[2] {
         0
@@ -368,6 +383,14 @@ mod tests {
         let m = [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [9.0, 12.0, 15.0]];
         let v = null_vector3(m);
         let (k, want) = (v[0], [1.0, -2.0, 1.0]);
+        assert!(v.iter().zip(want).all(|(x, w)| (x - k * w).abs() < 1e-14 * k.abs()), "{v:?}");
+        // Rank 2 with the first two rows 8e-9 rad from parallel: their product is mostly
+        // rounding (relative error about 1e-8), so the best pair is taken instead. The rows
+        // r0 = (1, 1, 1), r1 = r0 + 1e-8 (2, 1, 0) and r2 = (1, 0, −1) are all orthogonal to
+        // (1, −2, 1) (hand derivation).
+        let near = [[1.0, 1.0, 1.0], [1.0 + 2e-8, 1.0 + 1e-8, 1.0], [1.0, 0.0, -1.0]];
+        let v = null_vector3(near);
+        let k = v[0];
         assert!(v.iter().zip(want).all(|(x, w)| (x - k * w).abs() < 1e-14 * k.abs()), "{v:?}");
         // Rank 1: the null space is a plane; the result lies in it and is not zero.
         let r = [C64::new(1.0, 1.0), C64::new(-2.0, 0.5), C64::new(0.0, 3.0)];
