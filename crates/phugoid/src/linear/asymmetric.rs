@@ -63,12 +63,12 @@ pub fn asymmetric(condition: &Condition) -> Result<AsymmetricModel, LinearError>
     AsymmetricModel::new(condition)
 }
 
-/// The operator form and the non-dimensional state-space form of [`asymmetric()`], without the
-/// dimensional copy (for the modes, which need only A_nd).
-pub(crate) fn asymmetric_nondimensional(
+/// The non-dimensional state matrix A_nd of [`asymmetric()`] alone (for the modes, which need
+/// nothing else).
+pub(crate) fn asymmetric_state_matrix_nd(
     condition: &Condition,
-) -> Result<(OperatorForm<2>, StateSpace<4, 2>), LinearError> {
-    AsymmetricModel::nondimensional_of(condition)
+) -> Result<Matrix4<f64>, LinearError> {
+    AsymmetricModel::state_matrix_nd(condition)
 }
 
 impl Motion<2> for Asymmetric {

@@ -155,7 +155,8 @@ impl<T: Motion<M>, const M: usize> LinearModel<T, M> {
     /// Build the model of motion `T` of `condition`: C1, C2, C3, then A_nd = −C1⁻¹C2,
     /// B_nd = −C1⁻¹C3 and A = (V/l) A_nd, B = (V/l) B_nd.
     pub fn new(condition: &Condition) -> Result<Self, LinearError> {
-        let (operator, nondimensional) = Self::nondimensional_of(condition)?;
+        let operator = T::operator_form(condition)?;
+        let nondimensional = T::solve(&operator)?;
         let time_scale_s = T::time_scale_s(condition);
         Ok(Self {
             operator,
@@ -168,15 +169,12 @@ impl<T: Motion<M>, const M: usize> LinearModel<T, M> {
         })
     }
 
-    /// The operator form and the non-dimensional state-space form of [`Self::new`], without
-    /// the dimensional copy (for the modes, which need only A_nd).
+    /// A_nd of [`Self::new`] alone (for the modes, which need nothing else): only A_nd is
+    /// moved out, not the operator form and the rest of the state-space forms (a sweep row's
+    /// largest copies).
     #[inline]
-    pub(crate) fn nondimensional_of(
-        condition: &Condition,
-    ) -> Result<(OperatorForm<M>, StateSpace<4, M>), LinearError> {
-        let operator = T::operator_form(condition)?;
-        let nondimensional = T::solve(&operator)?;
-        Ok((operator, nondimensional))
+    pub(crate) fn state_matrix_nd(condition: &Condition) -> Result<Matrix4<f64>, LinearError> {
+        Ok(T::solve(&T::operator_form(condition)?)?.a)
     }
 }
 

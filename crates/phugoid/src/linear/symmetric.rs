@@ -46,12 +46,12 @@ pub fn symmetric(condition: &Condition) -> Result<SymmetricModel, LinearError> {
     SymmetricModel::new(condition)
 }
 
-/// The operator form and the non-dimensional state-space form of [`symmetric()`], without the
-/// dimensional copy (for the modes, which need only A_nd).
-pub(crate) fn symmetric_nondimensional(
+/// The non-dimensional state matrix A_nd of [`symmetric()`] alone (for the modes, which need
+/// nothing else).
+pub(crate) fn symmetric_state_matrix_nd(
     condition: &Condition,
-) -> Result<(OperatorForm<1>, StateSpace<4, 1>), LinearError> {
-    SymmetricModel::nondimensional_of(condition)
+) -> Result<Matrix4<f64>, LinearError> {
+    SymmetricModel::state_matrix_nd(condition)
 }
 
 impl Motion<1> for Symmetric {

@@ -345,15 +345,15 @@ pub(crate) fn nondimensional_state_matrices(
 ) -> Result<[Option<MotionMatrix>; 2], LinearError> {
     let symmetric = match condition.symmetric {
         Some(_) => {
-            let (_, nd) = linear::symmetric::symmetric_nondimensional(condition)?;
-            Some((Motion::Symmetric, nd.a, condition.chord_time_s()))
+            let a = linear::symmetric::symmetric_state_matrix_nd(condition)?;
+            Some((Motion::Symmetric, a, condition.chord_time_s()))
         }
         None => None,
     };
     let asymmetric = match condition.asymmetric {
         Some(_) => {
-            let (_, nd) = linear::asymmetric::asymmetric_nondimensional(condition)?;
-            Some((Motion::Asymmetric, nd.a, condition.span_time_s()))
+            let a = linear::asymmetric::asymmetric_state_matrix_nd(condition)?;
+            Some((Motion::Asymmetric, a, condition.span_time_s()))
         }
         None => None,
     };
