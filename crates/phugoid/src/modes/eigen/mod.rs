@@ -314,9 +314,11 @@ impl Spectrum {
 
 /// Step 1: [`EigenError::NonFinite`] at the first NaN or infinite entry (row-major).
 fn check_finite(a: &Matrix4<f64>) -> Result<(), EigenError> {
-    // Fast test without a branch per entry: 0·x is NaN exactly for an infinite or NaN x, and a
-    // NaN makes the sum NaN. Only then is the entry searched for.
-    if a.iter().fold(0.0, |s, &x| s + 0.0 * x) == 0.0 {
+    // Fast test without a branch per entry (is_finite is a test of the exponent bits, and `&`
+    // does not stop early, so the sixteen tests are independent): only a failure searches
+    // for the entry. A sum of 0·x (NaN exactly for an infinite or NaN x) was one chain of
+    // sixteen dependent additions.
+    if a.iter().fold(true, |ok, x| ok & x.is_finite()) {
         return Ok(());
     }
     for row in 0..4 {
