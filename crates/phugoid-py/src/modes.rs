@@ -200,10 +200,10 @@ impl Columns {
 }
 
 /// One task's rows before they go to [`Columns`]: a block of [`BLOCK`] rows laid out as the
-/// columns are, small enough to stay in the core's cache. A row's 38 columns lie far apart in
-/// the output buffer, so writing rows there directly is 38 interleaved streams of 8- and
-/// 16-byte stores into lines not in cache; written here and then copied out one column at a
-/// time, each column's run of the block is one sequential copy. That is 10 % less CPU per
+/// columns are, small enough to stay in the core's cache. A row's 37 columns lie far apart in
+/// the output buffer, so writing rows there directly is 37 interleaved streams of stores (8 to
+/// 64 bytes per row each) into lines not in cache; written here and then copied out one column
+/// at a time, each column's run of the block is one sequential copy. That is 10 % less CPU per
 /// row on one thread for 400 more instructions (the copy), and 10-15 % less wall time on two
 /// cores (bench/runs/2026-12-24-shared-2core, seventh round).
 struct Scratch {
