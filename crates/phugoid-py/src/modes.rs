@@ -7,7 +7,7 @@
 use crate::aircraft::{Field, PyCondition, Sweep};
 use crate::errors::value_error;
 use nalgebra::Complex;
-use numpy::ndarray::{Array1, s};
+use numpy::ndarray::{Array1, ArrayView1, s};
 use numpy::{PyArray1, PyReadonlyArray1};
 use phugoid::aircraft::Condition;
 use phugoid::modes::{self, C64, Characteristics, ConditionSummary, ModeName};
@@ -374,13 +374,14 @@ pub fn modes_batch_fields<'py>(
         .iter()
         .map(|n| Field::resolve(n).map(|(f, _)| f).map_err(value_error))
         .collect::<PyResult<_>>()?;
-    let slices: Vec<&[f64]> = columns.iter().map(|c| c.as_slice()).collect::<Result<_, _>>()?;
-    let n = slices.first().map_or(0, |s| s.len());
-    if slices.iter().any(|s| s.len() != n) {
+    // Views, strided or not: a field of a structured array is read in place.
+    let views: Vec<ArrayView1<f64>> = columns.iter().map(|c| c.as_array()).collect();
+    let n = views.first().map_or(0, |s| s.len());
+    if views.iter().any(|s| s.len() != n) {
         return Err(PyValueError::new_err("every field column must have the same length"));
     }
     let sweep = Sweep::new(&base.condition, &fields);
-    batch(py, n, |k, summary| match &sweep.condition(slices.iter().map(|s| s[k])) {
+    batch(py, n, |k, summary| match &sweep.condition(views.iter().map(|s| s[k])) {
         Ok(condition) => summary.compute(condition).is_ok(),
         Err(_) => false,
     })

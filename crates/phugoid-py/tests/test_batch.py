@@ -107,6 +107,26 @@ def test_rows_across_task_blocks_are_their_own_conditions(cruise):
         assert b["spiral_time_constant_s"][k] == m["spiral"].time_constant_s, k
 
 
+def test_strided_field_columns_are_read_in_place(cruise):
+    # A structured array's fields and reversed or stepped views are strided; the batch reads
+    # them where they lie (no contiguous copy) and must give the rows of a contiguous copy.
+    m = np.linspace(3500.0, 6500.0, 40)
+    want = phugoid.modes_batch({"m": np.ascontiguousarray(m[::-3])}, base=cruise)
+    got = phugoid.modes_batch({"m": m[::-3]}, base=cruise)
+    assert m[::-3].strides == (-24,)
+    for key in want:
+        assert np.array_equal(got[key], want[key], equal_nan=key != "valid"), key
+    g = np.zeros(40, dtype=[("pad", "f8"), ("m", "f8"), ("Cma", "f8")])
+    g["m"], g["Cma"] = m, np.linspace(-0.8, -0.3, 40)
+    assert g["m"].strides == (24,)
+    by_fields = phugoid.modes_batch(g[["m", "Cma"]], base=cruise)
+    by_copies = phugoid.modes_batch(
+        {"m": g["m"].copy(), "Cma": g["Cma"].copy()}, base=cruise
+    )
+    for key in by_copies:
+        assert np.array_equal(by_fields[key], by_copies[key], equal_nan=key != "valid"), key
+
+
 def test_invalid_rows_are_nan(cruise):
     b = phugoid.modes_batch({"m": np.array([4000.0, -1.0, 5000.0])}, base=cruise)
     assert b["valid"].tolist() == [True, False, True]

@@ -85,6 +85,12 @@ def _column(x) -> np.ndarray:
     return np.require(np.asarray(x, dtype=np.float64).reshape(-1), np.float64, ["C", "A"])
 
 
+def _field_column(x) -> np.ndarray:
+    """`x` as a flat, aligned float64 array that may be strided: a field of a structured array
+    (or any strided view) is read where it lies by the batch, not copied first."""
+    return np.require(np.asarray(x, dtype=np.float64).reshape(-1), np.float64, ["A"])
+
+
 def _complex(values: Sequence[Mapping[str, float]]) -> np.ndarray:
     return np.array([complex(z["re"], z["im"]) for z in values], dtype=np.complex128)
 
@@ -682,13 +688,13 @@ def modes_batch(
         if base is None:
             raise TypeError("modes_batch over a structured array needs base=Condition")
         names = list(conditions.dtype.names)
-        cols = [_column(conditions[n]) for n in names]
+        cols = [_field_column(conditions[n]) for n in names]
         return ModesBatch(_phugoid._modes_batch_fields(base, names, cols))
     if isinstance(conditions, Mapping):
         if base is None:
             raise TypeError("modes_batch over a mapping of arrays needs base=Condition")
         names = list(conditions.keys())
-        cols = [_column(conditions[n]) for n in names]
+        cols = [_field_column(conditions[n]) for n in names]
         return ModesBatch(_phugoid._modes_batch_fields(base, names, cols))
     return ModesBatch(_phugoid._modes_batch_conditions(list(conditions)))
 
