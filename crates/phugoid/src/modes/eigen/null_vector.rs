@@ -144,48 +144,38 @@ const APART: f64 = 1.0 / 16.0;
 /// 3.9 % less CPU per condition in the batch (seventh round there).
 #[inline(always)]
 pub(super) fn null_vector3<T: Field>(m: [[T; 3]; 3]) -> [T; 3] {
-    let first = cross(&m[0], &m[1]);
     let size = |v: &[T; 3]| v[0].abs2() + v[1].abs2() + v[2].abs2();
+    let first = cross(&m[0], &m[1]);
     let n_first = size(&first);
     if n_first > 0.0 && n_first >= APART * size(&m[0]) * size(&m[1]) {
         return first;
     }
     let c = [first, cross(&m[0], &m[2]), cross(&m[1], &m[2])];
-    let n = c.map(|v| v[0].abs2() + v[1].abs2() + v[2].abs2());
-    let k = if n[0] >= n[1] && n[0] >= n[2] {
-        0
-    } else if n[1] >= n[2] {
-        1
-    } else {
-        2
-    };
-    if n[k] > 0.0 {
+    let k = index_of_largest(c.map(|v| size(&v)));
+    if size(&c[k]) > 0.0 {
         return c[k];
     }
     // Rank 1 or 0: the largest row, crossed with the unit vector of its smallest component.
-    let size = m.map(|r| r[0].abs2() + r[1].abs2() + r[2].abs2());
-    let largest = if size[0] >= size[1] && size[0] >= size[2] {
-        0
-    } else if size[1] >= size[2] {
-        1
-    } else {
-        2
-    };
-    if size[largest] == 0.0 {
+    let largest = index_of_largest(m.map(|r| size(&r)));
+    let r = m[largest];
+    if size(&r) == 0.0 {
         return [T::ZERO, T::ZERO, T::ONE];
     }
-    let r = m[largest];
-    let a = r.map(|x| x.abs2());
-    let small = if a[0] <= a[1] && a[0] <= a[2] {
+    let mut e = [T::ZERO; 3];
+    e[index_of_largest(r.map(|x| -x.abs2()))] = T::ONE;
+    cross(&r, &e)
+}
+
+/// The index of the largest of three values, the first of equals.
+#[inline(always)]
+fn index_of_largest(x: [f64; 3]) -> usize {
+    if x[0] >= x[1] && x[0] >= x[2] {
         0
-    } else if a[1] <= a[2] {
+    } else if x[1] >= x[2] {
         1
     } else {
         2
-    };
-    let mut e = [T::ZERO; 3];
-    e[small] = T::ONE;
-    cross(&r, &e)
+    }
 }
 
 /// The cross product a × b (bilinear, no conjugation).

@@ -15,7 +15,8 @@
 use super::{C64, Route};
 use nalgebra::Matrix4;
 
-/// The most Newton steps per root from Ferrari's values (quadratic convergence: two or three).
+/// The most Newton steps per root from Ferrari's values (quadratic convergence: the notes'
+/// matrices pass the step test after one or two).
 const MAX_NEWTON_STEPS: usize = 8;
 
 /// The most Aberth–Ehrlich sweeps; simple roots converge cubically in well under 20, a repeated
