@@ -34,6 +34,7 @@
 
 use super::ModeRoots;
 use super::eigen::{C64, Eigenpair};
+use nalgebra::Vector4;
 use serde::{Serialize, Serializer};
 use std::fmt;
 
@@ -407,7 +408,7 @@ struct Units {
 }
 
 impl Units {
-    fn of(e: &[Eigenpair; 4]) -> Units {
+    fn of(lambda_nondim: &[C64; 4]) -> Units {
         let mut used = [false; 4];
         let mut out = Units { items: [None; 4], len: 0 };
         for i in 0..4 {
@@ -415,9 +416,9 @@ impl Units {
                 continue;
             }
             used[i] = true;
-            let l = e[i].lambda_nondim;
+            let l = lambda_nondim[i];
             let partner = if l.im != 0.0 {
-                (i + 1..4).find(|&j| !used[j] && e[j].lambda_nondim == l.conj())
+                (i + 1..4).find(|&j| !used[j] && lambda_nondim[j] == l.conj())
             } else {
                 None
             };
@@ -440,9 +441,9 @@ impl Units {
 }
 
 /// abs(v[a])/(abs(v[a]) + abs(v[b])), 0.5 when both vanish.
-fn content(e: &Eigenpair, a: usize, b: usize) -> f64 {
+fn content(v: &Vector4<C64>, a: usize, b: usize) -> f64 {
     // Eigenvectors are scaled to a largest component of 1: no overflow, so no hypot needed.
-    let (x, y) = (e.vector[a].norm_sqr().sqrt(), e.vector[b].norm_sqr().sqrt());
+    let (x, y) = (v[a].norm_sqr().sqrt(), v[b].norm_sqr().sqrt());
     if x + y == 0.0 { 0.5 } else { x / (x + y) }
 }
 
@@ -471,19 +472,20 @@ fn to_identification((groups, ambiguity): Groups) -> Identification {
 
 /// Name the symmetric eigenmotions (state [û, α, θ, qc̄/V]): short period and phugoid.
 pub fn symmetric(e: &[Eigenpair; 4]) -> Identification {
-    to_identification(symmetric_groups(e))
+    to_identification(symmetric_groups(&e.map(|p| p.lambda_nondim), &e.map(|p| p.vector)))
 }
 
-/// [`symmetric`] without the `Vec`.
-pub(crate) fn symmetric_groups(e: &[Eigenpair; 4]) -> Groups {
-    let units = Units::of(e);
+/// [`symmetric`] of the eigenpairs (λc, v) without the `Vec`, from the eigenvalues and the
+/// eigenvectors as the decomposition holds them.
+pub(crate) fn symmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64>; 4]) -> Groups {
+    let units = Units::of(lambda_nondim);
     let mut low = MotionRoots::new();
     let mut high = MotionRoots::new();
     let mut unnamed = MotionRoots::new();
     let mut why = Vec::new();
     for k in 0..units.len {
         let u = units.get(k);
-        let s = content(&e[u.indices[0]], 0, 1);
+        let s = content(&vectors[u.indices[0]], 0, 1);
         if s <= SPEED_LOW {
             low.push(k);
         } else if s >= SPEED_HIGH {
@@ -519,12 +521,13 @@ pub(crate) fn symmetric_groups(e: &[Eigenpair; 4]) -> Groups {
 /// aperiodic roll has at least [`ROLL_RATE_MARGIN`] more). A lone unit must pass the absolute
 /// thresholds.
 pub fn asymmetric(e: &[Eigenpair; 4]) -> Identification {
-    to_identification(asymmetric_groups(e))
+    to_identification(asymmetric_groups(&e.map(|p| p.lambda_nondim), &e.map(|p| p.vector)))
 }
 
-/// [`asymmetric`] without the `Vec`.
-pub(crate) fn asymmetric_groups(e: &[Eigenpair; 4]) -> Groups {
-    let units = Units::of(e);
+/// [`asymmetric`] of the eigenpairs (λb, v) without the `Vec`, from the eigenvalues and the
+/// eigenvectors as the decomposition holds them.
+pub(crate) fn asymmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64>; 4]) -> Groups {
+    let units = Units::of(lambda_nondim);
     let mut groups = MotionRoots::new();
     let mut unnamed = MotionRoots::new();
     let mut why = Vec::new();
@@ -534,7 +537,7 @@ pub(crate) fn asymmetric_groups(e: &[Eigenpair; 4]) -> Groups {
     let mut real = MotionRoots::new();
     for k in 0..units.len {
         let u = units.get(k);
-        let first = &e[u.indices[0]];
+        let first = &vectors[u.indices[0]];
         (b[k], p[k]) = (content(first, 0, 1), content(first, 2, 3));
         if u.oscillatory { osc.push(k) } else { real.push(k) }
     }

@@ -257,25 +257,28 @@ impl fmt::Display for NonFinite {
     }
 }
 
-/// The eigenpairs of one motion's A_nd (λ in 1/s with the time scale l/V in s) and their named
-/// groups with the ambiguity: the steps [`motion_modes`] and [`summary::condition_summary`]
-/// share before each keeps what it needs.
+/// One motion's A_nd decomposed and its eigenmotions named: `then` gets the decomposition and
+/// the named groups with the ambiguity, the steps [`motion_modes`] and
+/// [`summary::condition_summary`] share before each keeps what it needs (the eigenpairs, or
+/// the eigenvalues in 1/s alone).
 #[inline]
-pub(crate) fn decompose_and_identify(
+pub(crate) fn decompose_and_identify<R>(
     motion: Motion,
     a_nd: &Matrix4<f64>,
-    time_scale_s: f64,
-) -> Result<([Eigenpair; 4], identify::Groups), ModesError> {
+    then: impl FnOnce(&eigen::EigenDecomposition, identify::Groups) -> R,
+) -> Result<R, ModesError> {
     // Read in place (by reference into the result) rather than moved out of it by `?`.
-    let eigenpairs = match &eigen::EigenDecomposition::new(a_nd) {
-        Ok(d) => d.eigenpairs(time_scale_s),
-        Err(source) => return Err(ModesError::Eigen { motion, source: *source }),
-    };
-    let groups = match motion {
-        Motion::Symmetric => identify::symmetric_groups(&eigenpairs),
-        Motion::Asymmetric => identify::asymmetric_groups(&eigenpairs),
-    };
-    Ok((eigenpairs, groups))
+    match &eigen::EigenDecomposition::new(a_nd) {
+        Ok(d) => {
+            let (lambda_nondim, vectors) = d.parts();
+            let groups = match motion {
+                Motion::Symmetric => identify::symmetric_groups(lambda_nondim, vectors),
+                Motion::Asymmetric => identify::asymmetric_groups(lambda_nondim, vectors),
+            };
+            Ok(then(d, groups))
+        }
+        Err(source) => Err(ModesError::Eigen { motion, source: *source }),
+    }
 }
 
 /// Decompose, identify and characterise one motion from its A_nd.
@@ -285,7 +288,8 @@ fn motion_modes(
     a_nd: &Matrix4<f64>,
     time_scale_s: f64,
 ) -> Result<MotionModes, ModesError> {
-    let (eigenpairs, (groups, ambiguity)) = decompose_and_identify(motion, a_nd, time_scale_s)?;
+    let (eigenpairs, (groups, ambiguity)) =
+        decompose_and_identify(motion, a_nd, |d, groups| (d.eigenpairs(time_scale_s), groups))?;
     let mut modes = Vec::with_capacity(groups.len());
     for g in groups.iter() {
         let eigenvalues = g.indices.map(|i| eigenpairs[i].lambda);

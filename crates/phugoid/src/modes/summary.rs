@@ -44,6 +44,7 @@ pub struct MotionSummary {
 impl MotionSummary {
     /// The named groups (a mode's name and the indices of its eigenvalues), in the notes'
     /// order; [`ModeName::Unidentified`] groups last.
+    #[inline]
     pub fn groups(&self) -> &[NamedGroup] {
         &self.groups[..self.len as usize]
     }
@@ -54,6 +55,7 @@ impl MotionSummary {
     }
 
     /// The eigenvalues λ of `group`, 1/s ([`super::Mode::eigenvalues`]).
+    #[inline]
     pub fn eigenvalues_of(&self, group: &NamedGroup) -> ModeRoots<C64> {
         group.indices.map(|i| self.eigenvalues[i])
     }
@@ -106,21 +108,20 @@ fn motion_summary(
     time_scale_s: f64,
     out: &mut Option<MotionSummary>,
 ) -> Result<(), ModesError> {
-    let (eigenpairs, (groups, ambiguity)) =
-        super::decompose_and_identify(motion, a_nd, time_scale_s)?;
-    let out = out.insert(MotionSummary {
-        motion,
-        time_scale_s,
-        eigenvalues: eigenpairs.map(|e| e.lambda),
-        groups: [NamedGroup { name: ModeName::Unidentified, indices: ModeRoots::default() }; 4],
-        len: 0,
-        ambiguity,
-    });
-    for (slot, g) in out.groups.iter_mut().zip(groups.iter()) {
-        *slot = g;
-    }
-    out.len = groups.len() as u8;
-    Ok(())
+    super::decompose_and_identify(motion, a_nd, |d, (groups, ambiguity)| {
+        let out = out.insert(MotionSummary {
+            motion,
+            time_scale_s,
+            eigenvalues: d.eigenvalues_per_second(time_scale_s),
+            groups: [NamedGroup { name: ModeName::Unidentified, indices: ModeRoots::default() }; 4],
+            len: 0,
+            ambiguity,
+        });
+        for (slot, g) in out.groups.iter_mut().zip(groups.iter()) {
+            *slot = g;
+        }
+        out.len = groups.len() as u8;
+    })
 }
 
 /// Both motions of `condition` as [`super::condition_modes`] computes them (linear models,

@@ -226,13 +226,29 @@ impl EigenDecomposition {
     /// λ = λ_nd / `time_scale_s`, the time scale c̄/V (symmetric) or b/V (asymmetric) in s.
     #[inline]
     pub fn eigenpairs(&self, time_scale_s: f64) -> [Eigenpair; 4] {
-        // V/l once: eight divisions would be the slowest instructions of a sweep row.
-        let per_second = 1.0 / time_scale_s;
+        let lambda = self.eigenvalues_per_second(time_scale_s);
         std::array::from_fn(|k| Eigenpair {
-            lambda: self.eigenvalues[k] * per_second,
+            lambda: lambda[k],
             lambda_nondim: self.eigenvalues[k],
             vector: self.eigenvectors[k],
         })
+    }
+
+    /// The eigenvalues of a non-dimensional A_nd in 1/s, λ = λ_nd / `time_scale_s`: those of
+    /// [`EigenDecomposition::eigenpairs`], without building the pairs.
+    #[inline]
+    pub(crate) fn eigenvalues_per_second(&self, time_scale_s: f64) -> [C64; 4] {
+        // V/l once: eight divisions would be the slowest instructions of a sweep row.
+        let per_second = 1.0 / time_scale_s;
+        self.eigenvalues.map(|l| l * per_second)
+    }
+
+    /// The eigenvalues and the eigenvectors where they lie (what identification reads), not
+    /// copied out as [`EigenDecomposition::eigenvalues`] and
+    /// [`EigenDecomposition::eigenvectors`] copy them.
+    #[inline]
+    pub(crate) fn parts(&self) -> (&[C64; 4], &[Vector4<C64>; 4]) {
+        (&self.eigenvalues, &self.eigenvectors)
     }
 
     /// Which route gave the eigenvalues.
