@@ -267,18 +267,17 @@ pub(crate) fn decompose_and_identify<R>(
     a_nd: &Matrix4<f64>,
     then: impl FnOnce(&eigen::EigenDecomposition, identify::Groups) -> R,
 ) -> Result<R, ModesError> {
-    // Read in place (by reference into the result) rather than moved out of it by `?`.
-    match &eigen::EigenDecomposition::new(a_nd) {
-        Ok(d) => {
-            let (lambda_nondim, vectors) = d.parts();
-            let groups = match motion {
-                Motion::Symmetric => identify::symmetric_groups(lambda_nondim, vectors),
-                Motion::Asymmetric => identify::asymmetric_groups(lambda_nondim, vectors),
-            };
-            Ok(then(d, groups))
-        }
-        Err(source) => Err(ModesError::Eigen { motion, source: *source }),
+    // Decomposed in place and read there, never moved (each move a `memcpy` call).
+    let mut d = eigen::EigenDecomposition::UNSET;
+    if let Err(source) = d.decompose(a_nd) {
+        return Err(ModesError::Eigen { motion, source });
     }
+    let (lambda_nondim, vectors) = d.parts();
+    let groups = match motion {
+        Motion::Symmetric => identify::symmetric_groups(lambda_nondim, vectors),
+        Motion::Asymmetric => identify::asymmetric_groups(lambda_nondim, vectors),
+    };
+    Ok(then(&d, groups))
 }
 
 /// Decompose, identify and characterise one motion from its A_nd.

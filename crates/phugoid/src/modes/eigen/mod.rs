@@ -180,14 +180,38 @@ impl EigenDecomposition {
     /// the fast path fails and the Schur decomposition does not converge.
     #[inline]
     pub fn new(a: &Matrix4<f64>) -> Result<Self, EigenError> {
+        let mut d = Self::UNSET;
+        d.decompose(a)?;
+        Ok(d)
+    }
+
+    /// A decomposition to be overwritten by [`EigenDecomposition::decompose`].
+    pub(crate) const UNSET: Self = Self {
+        eigenvalues: [C64::new(0.0, 0.0); 4],
+        eigenvectors: [Vector4::new(C64::ZERO, C64::ZERO, C64::ZERO, C64::ZERO); 4],
+        route: Route::Schur,
+        kinematic_row: None,
+    };
+
+    /// [`EigenDecomposition::new`] of `a` written into `self`, every field replaced on `Ok`
+    /// (on `Err`, `self` is partly overwritten): the eigenvectors are computed where they are
+    /// kept, not moved there (256 bytes, a `memcpy` call, twice per sweep row).
+    ///
+    /// # Errors
+    /// As [`EigenDecomposition::new`].
+    #[inline]
+    pub(crate) fn decompose(&mut self, a: &Matrix4<f64>) -> Result<(), EigenError> {
         check_finite(a)?;
         let row = KinematicRow::of(a);
-        if let Some((eigenvalues, route)) = polynomial_eigenvalues(a, row)
-            && let Some(eigenvectors) = eigenvectors(a, row, &eigenvalues, true)
-        {
-            return Ok(Self { eigenvalues, eigenvectors, route, kinematic_row: row });
+        if let Some((eigenvalues, route)) = polynomial_eigenvalues(a, row) {
+            self.eigenvalues = eigenvalues;
+            if eigenvectors(a, row, &self.eigenvalues, true, &mut self.eigenvectors) {
+                (self.route, self.kinematic_row) = (route, row);
+                return Ok(());
+            }
         }
-        Self::schur_with(a, row)
+        *self = Self::schur_with(a, row)?;
+        Ok(())
     }
 
     /// Decompose `a` with the eigenvalues from nalgebra's Schur decomposition only (the library
@@ -203,10 +227,11 @@ impl EigenDecomposition {
 
     /// The Schur route for a finite `a` with its kinematic row at hand.
     fn schur_with(a: &Matrix4<f64>, row: Option<KinematicRow>) -> Result<Self, EigenError> {
-        let eigenvalues = schur::eigenvalues(a)?;
-        let eigenvectors =
-            eigenvectors(a, row, &eigenvalues, false).ok_or(EigenError::NoConvergence)?;
-        Ok(Self { eigenvalues, eigenvectors, route: Route::Schur, kinematic_row: row })
+        let mut d = Self { eigenvalues: schur::eigenvalues(a)?, kinematic_row: row, ..Self::UNSET };
+        if !eigenvectors(a, row, &d.eigenvalues, false, &mut d.eigenvectors) {
+            return Err(EigenError::NoConvergence);
+        }
+        Ok(d)
     }
 
     /// The four eigenvalues λ = ξ + jη (in the inverse of A's time unit), conjugate pairs exact
@@ -358,23 +383,24 @@ fn polynomial_eigenvalues(
 }
 
 /// Step 6: the eigenvectors for eigenvalues `l` in canonical order (a pair's η > 0 member
-/// first, its partner's vector the conjugate), with `a`'s kinematic row `row`; with
-/// `residual_check`, `None` as soon as one fails [`RESIDUAL_CHECK`].
+/// first, its partner's vector the conjugate), with `a`'s kinematic row `row`, written into
+/// `out`; with `residual_check`, `false` as soon as one fails [`RESIDUAL_CHECK`] (`out` then
+/// partly written).
 #[inline]
 fn eigenvectors(
     a: &Matrix4<f64>,
     row: Option<KinematicRow>,
     l: &[C64; 4],
     residual_check: bool,
-) -> Option<[Vector4<C64>; 4]> {
-    let mut out = [Vector4::zeros(); 4];
+    out: &mut [Vector4<C64>; 4],
+) -> bool {
     let a_norm2 = a.norm_squared();
     let mut k = 0;
     while k < 4 {
         let lambda = l[k];
         let vector = kinematic::eigenvector(a, row, lambda);
         if residual_check && !residual_ok(a, a_norm2, lambda, &vector) {
-            return None;
+            return false;
         }
         out[k] = vector;
         if lambda.im > 0.0 && k + 1 < 4 && l[k + 1] == lambda.conj() {
@@ -384,7 +410,7 @@ fn eigenvectors(
             k += 1;
         }
     }
-    Some(out)
+    true
 }
 
 /// Whether abs(A v − λ v) ≤ [`RESIDUAL_CHECK`]·abs(A)·abs(v), with abs(A)² given; compared in
@@ -481,6 +507,32 @@ mod tests {
         let d = EigenDecomposition::new(&j).unwrap();
         assert_eq!(d.route(), Route::Schur);
         assert!(d.eigenvalues().iter().all(|l| (l - C64::new(-1.0, 0.0)).norm() < 1e-3));
+    }
+
+    #[test]
+    fn decompose_replaces_every_field_of_a_reused_decomposition() {
+        // A fast-path result with a kinematic row, then a matrix of the Schur route without
+        // one (a fourfold root, as above), then the first again: each time the same as a fresh
+        // `new`, whatever the decomposition held before.
+        #[rustfmt::skip]
+        let kinematic = Matrix4::new(
+            -1.0, 0.5, 0.0,  0.2,
+             0.3,-2.0, 0.1,  1.0,
+             0.0, 0.0, 0.0,  1.0,
+             0.1, 0.4, 0.0, -3.0,
+        );
+        let mut fourfold = -Matrix4::<f64>::identity();
+        fourfold[(0, 1)] = 1.0;
+        let mut d = EigenDecomposition::UNSET;
+        for a in [kinematic, fourfold, kinematic] {
+            d.decompose(&a).unwrap();
+            assert_eq!(d, EigenDecomposition::new(&a).unwrap());
+        }
+        d.decompose(&fourfold).unwrap();
+        assert_eq!((d.route(), d.kinematic_row()), (Route::Schur, None));
+        d.decompose(&kinematic).unwrap();
+        assert_eq!(d.route(), Route::FerrariNewton);
+        assert!(d.kinematic_row().is_some());
     }
 
     #[test]
