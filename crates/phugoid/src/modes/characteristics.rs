@@ -62,6 +62,7 @@ pub struct Characteristics {
 }
 
 /// T½ or T₂ from a real part ξ, 1/s.
+#[inline]
 fn half_or_double(xi: f64) -> (Option<f64>, Option<f64>) {
     if xi < 0.0 {
         (Some(-std::f64::consts::LN_2 / xi), None)
@@ -80,6 +81,7 @@ fn half_or_double(xi: f64) -> (Option<f64>, Option<f64>) {
 /// assert!((c.period_s.unwrap() - 5.590).abs() < 1e-3);
 /// assert!((c.half_amplitude_time_s.unwrap() - 0.5975).abs() < 1e-4);
 /// ```
+#[inline]
 pub fn oscillatory(lambda: C64) -> Characteristics {
     let (xi, eta) = (lambda.re, lambda.im.abs());
     // abs(λ): √(ξ² + η²) where the sum of squares is a normal number (every mode of a real
@@ -113,6 +115,7 @@ pub fn oscillatory(lambda: C64) -> Characteristics {
 /// assert!((c.doubling_time_s.unwrap() - 9.077).abs() < 1e-3);
 /// assert!(!c.stable);
 /// ```
+#[inline]
 pub fn aperiodic(lambda: f64) -> Characteristics {
     let (half, double) = half_or_double(lambda);
     Characteristics {
@@ -125,6 +128,7 @@ pub fn aperiodic(lambda: f64) -> Characteristics {
 }
 
 /// Characteristics of a mode of two real roots λ1, λ2 (1/s), e.g. an overdamped short period.
+#[inline]
 pub fn real_pair(l1: f64, l2: f64) -> Characteristics {
     let slow = l1.max(l2);
     let mut c = aperiodic(slow);
@@ -146,6 +150,7 @@ pub fn real_pair(l1: f64, l2: f64) -> Characteristics {
 
 /// Characteristics of a mode from its eigenvalues (1/s): one real root, a conjugate pair, or two
 /// real roots.
+#[inline]
 pub fn of_roots(roots: &[C64]) -> Characteristics {
     match roots {
         [l] if l.im == 0.0 => aperiodic(l.re),

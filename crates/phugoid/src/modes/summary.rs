@@ -62,6 +62,7 @@ impl MotionSummary {
 
     /// The characteristics of `group` from its eigenvalues in 1/s
     /// ([`characteristics::of_roots`], as [`super::Mode::characteristics`]).
+    #[inline]
     pub fn characteristics(&self, group: &NamedGroup) -> Characteristics {
         characteristics::of_roots(&self.eigenvalues_of(group))
     }
