@@ -332,20 +332,36 @@ impl Serialize for Ambiguity {
 
 /// Room for one entry per root of a motion's quartic (four eigenvalues make at most four
 /// groups), held inline: identification runs once per motion in the sweep, so its bookkeeping
-/// allocates nothing unless it has to explain an ambiguity.
+/// allocates nothing unless it has to explain an ambiguity. The slots at and above `len` hold
+/// [`Slot::EMPTY`] (no `Option` per slot to write and test).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct MotionRoots<T: Copy> {
-    items: [Option<T>; 4],
+pub(crate) struct MotionRoots<T: Slot> {
+    items: [T; 4],
     len: usize,
 }
 
-impl<T: Copy> MotionRoots<T> {
+/// What a [`MotionRoots`] holds: a copyable value with a filler for its unused slots.
+pub(crate) trait Slot: Copy {
+    /// The value of an unused slot (never read as an entry).
+    const EMPTY: Self;
+}
+
+impl Slot for usize {
+    const EMPTY: Self = 0;
+}
+
+impl Slot for NamedGroup {
+    const EMPTY: Self =
+        NamedGroup { name: ModeName::Unidentified, indices: ModeRoots { items: [0; 2], len: 0 } };
+}
+
+impl<T: Slot> MotionRoots<T> {
     fn new() -> Self {
-        Self { items: [None; 4], len: 0 }
+        Self { items: [T::EMPTY; 4], len: 0 }
     }
 
     fn push(&mut self, x: T) {
-        self.items[self.len] = Some(x);
+        self.items[self.len] = x;
         self.len += 1;
     }
 
@@ -354,7 +370,7 @@ impl<T: Copy> MotionRoots<T> {
             return None;
         }
         self.len -= 1;
-        self.items[self.len].take()
+        Some(std::mem::replace(&mut self.items[self.len], T::EMPTY))
     }
 
     pub(crate) fn len(&self) -> usize {
@@ -366,11 +382,11 @@ impl<T: Copy> MotionRoots<T> {
     }
 
     fn get(&self, i: usize) -> T {
-        self.items[..self.len][i].expect("filled below len")
+        self.items[..self.len][i]
     }
 
     pub(crate) fn iter(&self) -> impl Iterator<Item = T> + '_ {
-        self.items[..self.len].iter().map(|x| x.expect("filled below len"))
+        self.items[..self.len].iter().copied()
     }
 
     fn extend(&mut self, other: &Self) {
@@ -673,7 +689,7 @@ pub(crate) fn asymmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64
 
 /// Mark the groups that match as unidentified.
 fn rename(groups: &mut MotionRoots<NamedGroup>, matches: impl Fn(&NamedGroup) -> bool) {
-    for g in groups.items[..groups.len].iter_mut().flatten() {
+    for g in &mut groups.items[..groups.len] {
         if matches(g) {
             g.name = ModeName::Unidentified;
         }
