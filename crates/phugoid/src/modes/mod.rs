@@ -268,7 +268,7 @@ pub(crate) fn decompose_and_identify<R>(
     then: impl FnOnce(&eigen::EigenDecomposition, identify::Groups) -> R,
 ) -> Result<R, ModesError> {
     // Decomposed in place and read there, never moved (each move a `memcpy` call).
-    let mut d = eigen::EigenDecomposition::UNSET;
+    let mut d = eigen::EigenDecomposition::unset();
     if let Err(source) = d.decompose(a_nd) {
         return Err(ModesError::Eigen { motion, source });
     }

@@ -180,18 +180,22 @@ impl EigenDecomposition {
     /// the fast path fails and the Schur decomposition does not converge.
     #[inline]
     pub fn new(a: &Matrix4<f64>) -> Result<Self, EigenError> {
-        let mut d = Self::UNSET;
+        let mut d = Self::unset();
         d.decompose(a)?;
         Ok(d)
     }
 
-    /// A decomposition to be overwritten by [`EigenDecomposition::decompose`].
-    pub(crate) const UNSET: Self = Self {
-        eigenvalues: [C64::new(0.0, 0.0); 4],
-        eigenvectors: [Vector4::new(C64::ZERO, C64::ZERO, C64::ZERO, C64::ZERO); 4],
-        route: Route::Schur,
-        kinematic_row: None,
-    };
+    /// A decomposition to be overwritten by [`EigenDecomposition::decompose`]: zeros, stored
+    /// as such (a `const` of the same value is copied from memory, a `memcpy` call).
+    #[inline]
+    pub(crate) fn unset() -> Self {
+        Self {
+            eigenvalues: [C64::ZERO; 4],
+            eigenvectors: [Vector4::zeros(); 4],
+            route: Route::Schur,
+            kinematic_row: None,
+        }
+    }
 
     /// [`EigenDecomposition::new`] of `a` written into `self`, every field replaced on `Ok`
     /// (on `Err`, `self` is partly overwritten): the eigenvectors are computed where they are
@@ -227,7 +231,8 @@ impl EigenDecomposition {
 
     /// The Schur route for a finite `a` with its kinematic row at hand.
     fn schur_with(a: &Matrix4<f64>, row: Option<KinematicRow>) -> Result<Self, EigenError> {
-        let mut d = Self { eigenvalues: schur::eigenvalues(a)?, kinematic_row: row, ..Self::UNSET };
+        let mut d =
+            Self { eigenvalues: schur::eigenvalues(a)?, kinematic_row: row, ..Self::unset() };
         if !eigenvectors(a, row, &d.eigenvalues, false, &mut d.eigenvectors) {
             return Err(EigenError::NoConvergence);
         }
@@ -523,7 +528,7 @@ mod tests {
         );
         let mut fourfold = -Matrix4::<f64>::identity();
         fourfold[(0, 1)] = 1.0;
-        let mut d = EigenDecomposition::UNSET;
+        let mut d = EigenDecomposition::unset();
         for a in [kinematic, fourfold, kinematic] {
             d.decompose(&a).unwrap();
             assert_eq!(d, EigenDecomposition::new(&a).unwrap());
