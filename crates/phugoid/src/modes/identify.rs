@@ -382,7 +382,8 @@ impl<T: Slot> MotionRoots<T> {
     }
 
     fn get(&self, i: usize) -> T {
-        self.items[..self.len][i]
+        debug_assert!(i < self.len, "slot {i} of {}", self.len);
+        self.items[i]
     }
 
     pub(crate) fn iter(&self) -> impl Iterator<Item = T> + '_ {
@@ -418,42 +419,41 @@ struct PairOrRoot {
 /// The units of a motion's four eigenpairs, in the order of their first eigenpair. The sets of
 /// the identification below hold indices into them (a `MotionRoots<usize>` is 40 bytes to
 /// copy, one of units 200).
-struct Units {
-    items: [Option<PairOrRoot>; 4],
-    len: usize,
+type Units = MotionRoots<PairOrRoot>;
+
+impl Slot for PairOrRoot {
+    const EMPTY: Self = PairOrRoot {
+        indices: ModeRoots { items: [0; 2], len: 0 },
+        lambda: C64::ZERO,
+        oscillatory: false,
+    };
 }
 
-impl Units {
-    fn of(lambda_nondim: &[C64; 4]) -> Units {
-        let mut used = [false; 4];
-        let mut out = Units { items: [None; 4], len: 0 };
-        for i in 0..4 {
-            if used[i] {
-                continue;
-            }
-            used[i] = true;
-            let l = lambda_nondim[i];
-            let partner = if l.im != 0.0 {
-                (i + 1..4).find(|&j| !used[j] && lambda_nondim[j] == l.conj())
-            } else {
-                None
-            };
-            let unit = match partner {
-                Some(j) => {
-                    used[j] = true;
-                    PairOrRoot { indices: ModeRoots::two(i, j), lambda: l, oscillatory: true }
-                }
-                None => PairOrRoot { indices: ModeRoots::one(i), lambda: l, oscillatory: false },
-            };
-            out.items[out.len] = Some(unit);
-            out.len += 1;
+/// The [`Units`] of the eigenvalues `lambda_nondim`: each conjugate pair (η > 0 member first,
+/// its partner the exact conjugate) and each real root.
+fn units_of(lambda_nondim: &[C64; 4]) -> Units {
+    let mut used = [false; 4];
+    let mut out = Units::new();
+    for i in 0..4 {
+        if used[i] {
+            continue;
         }
-        out
+        used[i] = true;
+        let l = lambda_nondim[i];
+        let partner = if l.im != 0.0 {
+            (i + 1..4).find(|&j| !used[j] && lambda_nondim[j] == l.conj())
+        } else {
+            None
+        };
+        out.push(match partner {
+            Some(j) => {
+                used[j] = true;
+                PairOrRoot { indices: ModeRoots::two(i, j), lambda: l, oscillatory: true }
+            }
+            None => PairOrRoot { indices: ModeRoots::one(i), lambda: l, oscillatory: false },
+        });
     }
-
-    fn get(&self, k: usize) -> PairOrRoot {
-        self.items[k].expect("a unit below len")
-    }
+    out
 }
 
 /// abs(v[a])/(abs(v[a]) + abs(v[b])), 0.5 when both vanish.
@@ -494,12 +494,12 @@ pub fn symmetric(e: &[Eigenpair; 4]) -> Identification {
 /// [`symmetric`] of the eigenpairs (λc, v) without the `Vec`, from the eigenvalues and the
 /// eigenvectors as the decomposition holds them.
 pub(crate) fn symmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64>; 4]) -> Groups {
-    let units = Units::of(lambda_nondim);
+    let units = units_of(lambda_nondim);
     let mut low = MotionRoots::new();
     let mut high = MotionRoots::new();
     let mut unnamed = MotionRoots::new();
     let mut why = Vec::new();
-    for k in 0..units.len {
+    for k in 0..units.len() {
         let u = units.get(k);
         let s = content(&vectors[u.indices[0]], 0, 1);
         if s <= SPEED_LOW {
@@ -543,7 +543,7 @@ pub fn asymmetric(e: &[Eigenpair; 4]) -> Identification {
 /// [`asymmetric`] of the eigenpairs (λb, v) without the `Vec`, from the eigenvalues and the
 /// eigenvectors as the decomposition holds them.
 pub(crate) fn asymmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64>; 4]) -> Groups {
-    let units = Units::of(lambda_nondim);
+    let units = units_of(lambda_nondim);
     let mut groups = MotionRoots::new();
     let mut unnamed = MotionRoots::new();
     let mut why = Vec::new();
@@ -551,7 +551,7 @@ pub(crate) fn asymmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64
     let (mut b, mut p) = ([0.0; 4], [0.0; 4]);
     let mut osc = MotionRoots::new();
     let mut real = MotionRoots::new();
-    for k in 0..units.len {
+    for k in 0..units.len() {
         let u = units.get(k);
         let first = &vectors[u.indices[0]];
         (b[k], p[k]) = (content(first, 0, 1), content(first, 2, 3));
