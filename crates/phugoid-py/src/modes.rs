@@ -199,26 +199,40 @@ impl Columns {
     }
 }
 
-/// One task's rows before they go to [`Columns`]: a block of [`BLOCK`] rows laid out as the
-/// columns are, small enough to stay in the core's cache. A row's 37 columns lie far apart in
-/// the output buffer, so writing rows there directly is 37 interleaved streams of stores (8 to
-/// 64 bytes per row each) into lines not in cache; written here and then copied out one column
-/// at a time, each column's run of the block is one sequential copy. That is 10 % less CPU per
-/// row on one thread for 400 more instructions (the copy), and 10-15 % less wall time on two
-/// cores (bench/runs/2026-12-24-shared-2core, seventh round).
+/// One row of the output as a task writes it, its slots in the order of [`layout`]'s columns
+/// (each column's slots for this row at [`column_slots`]' running sum).
+type Row = [f64; ROW_SLOTS];
+
+/// The slots of both motions' eigenvalues at the start of a [`Row`]: 2 × 4 (re, im) pairs.
+const EIGENVALUE_SLOTS: usize = 16;
+
+/// The slots of one mode in a [`Row`] (mode k's from EIGENVALUE_SLOTS + k · MODE_SLOTS): its
+/// two roots as (re, im) pairs, then its characteristics.
+const MODE_SLOTS: usize = 4 + QUANTITIES.len();
+
+/// One task's rows before they go to [`Columns`]: [`BLOCK`] rows, each one [`Row`], small
+/// enough to stay in the core's cache. A row's 37 columns lie far apart in the output buffer,
+/// so writing rows there directly is 37 interleaved streams of stores (8 to 64 bytes per row
+/// each) into lines not in cache; written here and then copied out one column at a time, each
+/// column of the output is written in one sequential run (10 % less CPU per row on one
+/// thread, 10-15 % less wall time on two cores; bench/runs/2026-12-24-shared-2core, seventh
+/// round). Row by row, a row's slots are fixed offsets into one array: writing them needs no
+/// per-column slice and index (eighth round there).
 struct Scratch {
     valid: Vec<bool>,
-    data: Vec<f64>,
+    rows: Vec<Row>,
 }
 
 impl Scratch {
     fn new() -> Scratch {
-        Scratch { valid: vec![false; BLOCK], data: vec![0.0; ROW_SLOTS * BLOCK] }
+        Scratch { valid: vec![false; BLOCK], rows: vec![[0.0; ROW_SLOTS]; BLOCK] }
     }
 
-    /// The scratch as one block of [`BLOCK`] rows.
-    fn block(&mut self) -> Block<'_> {
-        cut(&mut self.data, &mut self.valid, BLOCK).pop().expect("one block")
+    /// Row `i` from the modes of its condition: every slot of the row, NaN where a motion, a
+    /// mode or the whole row (an error: `valid = False`) has no value.
+    fn write(&mut self, i: usize, modes: Option<&ConditionSummary>) {
+        self.valid[i] = modes.is_some();
+        write_row(&mut self.rows[i], modes);
     }
 }
 
@@ -231,63 +245,70 @@ fn put<const N: usize>(slots: &mut [f64], z: [C64; N]) {
     }
 }
 
-impl Block<'_> {
-    /// Every f64 column of the block, in one fixed order (the same for every block).
-    fn columns(&mut self) -> impl Iterator<Item = &mut [f64]> {
-        [&mut *self.symmetric, &mut *self.asymmetric]
-            .into_iter()
-            .chain(self.roots.iter_mut().map(|c| &mut **c))
-            .chain(self.values.iter_mut().map(|c| &mut **c))
-    }
+/// The index of `name` in [`MODES`], if a batch reports it.
+#[inline(always)]
+fn mode_index(name: ModeName) -> Option<usize> {
+    MODES.iter().position(|n| *n == name)
+}
 
-    /// Rows `0..self.valid.len()` of `rows` (a block of at least as many rows) copied into
-    /// this block, one column at a time.
-    fn copy_from(&mut self, rows: &mut Block<'_>) {
-        let n = self.valid.len();
-        self.valid.copy_from_slice(&rows.valid[..n]);
-        for (to, from) in self.columns().zip(rows.columns()) {
-            let len = to.len();
-            to.copy_from_slice(&from[..len]);
-        }
-    }
-
-    /// Row `start + i` from the modes of its condition: every slot of the row, NaN where a
-    /// motion, a mode or the whole row (an error: `valid = False`) has no value.
-    fn write(&mut self, i: usize, modes: Option<&ConditionSummary>) {
-        let mut written = [false; MODES.len()];
-        let (symmetric, asymmetric) = match modes {
-            Some(m) => (m.symmetric.as_ref(), m.asymmetric.as_ref()),
-            None => (None, None),
+/// Every slot of `row` from `modes` (see [`Scratch::write`]).
+fn write_row(row: &mut Row, modes: Option<&ConditionSummary>) {
+    let mut written = [false; MODES.len()];
+    let (symmetric, asymmetric) = match modes {
+        Some(m) => (m.symmetric.as_ref(), m.asymmetric.as_ref()),
+        None => (None, None),
+    };
+    let (eigenvalues, modes) = row.split_at_mut(EIGENVALUE_SLOTS);
+    let mode_slots = |k: usize| k * MODE_SLOTS..(k + 1) * MODE_SLOTS;
+    for (motion, slots) in [symmetric, asymmetric].into_iter().zip(eigenvalues.chunks_exact_mut(8))
+    {
+        let Some(motion) = motion else {
+            put(slots, [NAN_C; 4]);
+            continue;
         };
-        self.valid[i] = modes.is_some();
-        for (motion, eigenvalues) in
-            [(symmetric, &mut *self.symmetric), (asymmetric, &mut *self.asymmetric)]
-        {
-            let slots = &mut eigenvalues[8 * i..8 * i + 8];
-            let Some(motion) = motion else {
-                put(slots, [NAN_C; 4]);
-                continue;
-            };
-            put(slots, motion.eigenvalues);
-            for g in motion.groups() {
-                let Some(k) = MODES.iter().position(|n| *n == g.name) else { continue };
-                written[k] = true;
-                let roots = motion.eigenvalues_of(g);
-                put(
-                    &mut self.roots[k][4 * i..4 * i + 4],
-                    [roots[0], roots.get(1).copied().unwrap_or(NAN_C)],
-                );
-                let c = motion.characteristics(g);
-                let columns = &mut self.values[k * QUANTITIES.len()..(k + 1) * QUANTITIES.len()];
-                for (column, (_, get)) in columns.iter_mut().zip(&QUANTITIES) {
-                    column[i] = get(&c).unwrap_or(f64::NAN);
-                }
+        put(slots, motion.eigenvalues);
+        for g in motion.groups() {
+            let Some(k) = mode_index(g.name) else { continue };
+            written[k] = true;
+            let (roots, values) = modes[mode_slots(k)].split_at_mut(4);
+            let z = motion.eigenvalues_of(g);
+            put(roots, [z[0], z.get(1).copied().unwrap_or(NAN_C)]);
+            let c = motion.characteristics(g);
+            for (slot, (_, get)) in values.iter_mut().zip(&QUANTITIES) {
+                *slot = get(&c).unwrap_or(f64::NAN);
             }
         }
-        for (k, _) in written.iter().enumerate().filter(|(_, w)| !**w) {
-            put(&mut self.roots[k][4 * i..4 * i + 4], [NAN_C; 2]);
-            for column in &mut self.values[k * QUANTITIES.len()..(k + 1) * QUANTITIES.len()] {
-                column[i] = f64::NAN;
+    }
+    for (k, _) in written.iter().enumerate().filter(|(_, w)| !**w) {
+        modes[mode_slots(k)].fill(f64::NAN);
+    }
+}
+
+/// `column[r·W..(r + 1)·W]` = `rows[r][offset..offset + W]` for every row: one column of a
+/// block gathered from its rows (W a constant, so that each row's copy is W moves, not a
+/// `memcpy` call).
+#[inline(always)]
+fn gather<const W: usize>(column: &mut [f64], rows: &[Row], offset: usize) {
+    for (to, row) in column.chunks_exact_mut(W).zip(rows) {
+        to.copy_from_slice(&row[offset..offset + W]);
+    }
+}
+
+impl Block<'_> {
+    /// Rows `0..self.valid.len()` of `scratch` copied into this block, one column at a time:
+    /// each column's slots are at the same offset of every [`Row`] ([`write_row`]'s layout).
+    fn copy_from(&mut self, scratch: &Scratch) {
+        let n = self.valid.len();
+        self.valid.copy_from_slice(&scratch.valid[..n]);
+        let rows = &scratch.rows[..n];
+        gather::<8>(self.symmetric, rows, 0);
+        gather::<8>(self.asymmetric, rows, EIGENVALUE_SLOTS / 2);
+        let q = QUANTITIES.len();
+        for (k, roots) in self.roots.iter_mut().enumerate() {
+            let at = EIGENVALUE_SLOTS + k * MODE_SLOTS;
+            gather::<4>(roots, rows, at);
+            for (j, values) in self.values[k * q..(k + 1) * q].iter_mut().enumerate() {
+                gather::<1>(values, rows, at + 4 + j);
             }
         }
     }
@@ -307,12 +328,11 @@ where
         columns.blocks().into_par_iter().for_each_init(
             || (Scratch::new(), ConditionSummary { symmetric: None, asymmetric: None }),
             |(scratch, summary), mut b| {
-                let mut rows = scratch.block();
                 for i in 0..b.valid.len() {
                     let ok = modes(b.start + i, summary);
-                    rows.write(i, ok.then_some(&*summary));
+                    scratch.write(i, ok.then_some(&*summary));
                 }
-                b.copy_from(&mut rows);
+                b.copy_from(scratch);
             },
         );
         columns
