@@ -482,6 +482,17 @@ fn finish(
     (groups, ambiguity)
 }
 
+/// The eigenvalue indices of the units `set`, which hold two in all (one pair, or two real
+/// roots), in the units' order.
+fn two_indices(units: &Units, set: &MotionRoots<usize>) -> ModeRoots<usize> {
+    let first = units.get(set.get(0)).indices;
+    if first.len() == 2 {
+        first
+    } else {
+        ModeRoots::two(first[0], units.get(set.get(1)).indices[0])
+    }
+}
+
 fn to_identification((groups, ambiguity): Groups) -> Identification {
     Identification { groups: groups.iter().collect(), ambiguity }
 }
@@ -519,7 +530,7 @@ pub(crate) fn symmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64>
     for (set, name) in [(&low, ModeName::ShortPeriod), (&high, ModeName::Phugoid)] {
         let n: usize = set.iter().map(|k| units.get(k).indices.len()).sum();
         if n == 2 {
-            let indices = set.iter().flat_map(|k| units.get(k).indices).collect();
+            let indices = two_indices(&units, set);
             groups.push(NamedGroup { name, indices });
         } else if !set.is_empty() {
             why.push(AmbiguityReason::WrongRootCount { mode: name, count: n });
@@ -622,7 +633,7 @@ pub(crate) fn asymmetric_groups(lambda_nondim: &[C64; 4], vectors: &[Vector4<C64
         why.push(AmbiguityReason::DirectionalDivergence { lambda_nondim: diverging });
         unnamed.extend(&dutch_real);
     } else if dutch_real.len() == 2 {
-        let indices = dutch_real.iter().flat_map(|k| units.get(k).indices).collect();
+        let indices = two_indices(&units, &dutch_real);
         groups.push(NamedGroup { name: ModeName::DutchRoll, indices });
     } else if !dutch_real.is_empty() {
         why.push(AmbiguityReason::RealDutchRollRootCount { count: dutch_real.len() });
