@@ -585,11 +585,14 @@ impl ConditionBuilder {
         if let Some(a) = self.alpha0_rad {
             angle("alpha0", a)?;
         }
-        for (key, x) in
-            [("xcg", self.x_cg), ("xref", self.x_ref), ("CL", self.given.lift_coefficient)]
-                .into_iter()
-                .chain([("CX0", self.given.cx_0), ("CZ0", self.given.cz_0)])
-        {
+        let optional = [
+            ("xcg", self.x_cg),
+            ("xref", self.x_ref),
+            ("CL", self.given.lift_coefficient),
+            ("CX0", self.given.cx_0),
+            ("CZ0", self.given.cz_0),
+        ];
+        for (key, x) in optional {
             if let Some(x) = x {
                 finite(key, x)?;
                 PhysicalRange::SIGNED.check(key, x)?;
