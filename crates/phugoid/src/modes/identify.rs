@@ -382,7 +382,7 @@ impl<T: Slot> MotionRoots<T> {
     }
 
     fn get(&self, i: usize) -> T {
-        debug_assert!(i < self.len, "slot {i} of {}", self.len);
+        assert!(i < self.len, "slot {i} of {}", self.len);
         self.items[i]
     }
 
