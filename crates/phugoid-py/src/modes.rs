@@ -59,9 +59,16 @@ const NAN_C: C64 = Complex { re: f64::NAN, im: f64::NAN };
 /// within L1) measured no faster (bench/runs/2026-12-24-shared-2core, seventh round).
 const BLOCK: usize = 256;
 
-/// f64 slots per row of the output: the 2 × 4 eigenvalues and the 5 × 2 mode roots as (re, im)
-/// pairs, then the 5 × 6 characteristics.
-const ROW_SLOTS: usize = 2 * (4 + 4 + 2 * MODES.len()) + MODES.len() * QUANTITIES.len();
+/// The f64 slots of both motions' eigenvalues at the start of a row: 2 × 4 (re, im) pairs.
+const EIGENVALUE_SLOTS: usize = 2 * 4 * 2;
+
+/// The f64 slots of one mode in a row (mode k's from EIGENVALUE_SLOTS + k · MODE_SLOTS): its two
+/// roots as (re, im) pairs, then its characteristics.
+const MODE_SLOTS: usize = 2 * 2 + QUANTITIES.len();
+
+/// f64 slots per row of the output: both motions' eigenvalues, then each mode's slots (the
+/// order of [`layout`]'s columns, whose [`column_slots`] sum to it).
+const ROW_SLOTS: usize = EIGENVALUE_SLOTS + MODES.len() * MODE_SLOTS;
 
 /// The output of a batch: one f64 buffer that every column is a run of (complex columns as
 /// interleaved (re, im) pairs, as numpy's complex128 lays them out), and the `valid` flags.
@@ -135,8 +142,9 @@ fn column_slots() -> impl Iterator<Item = usize> {
 }
 
 /// `data`, the columns of [`layout`] for `valid.len()` rows (each a run of slots · rows), and
-/// `valid` cut into blocks of `block` rows.
-fn cut<'a>(data: &'a mut [f64], valid: &'a mut [bool], block: usize) -> Vec<Block<'a>> {
+/// `valid` cut into blocks of [`BLOCK`] rows.
+fn cut<'a>(data: &'a mut [f64], valid: &'a mut [bool]) -> Vec<Block<'a>> {
+    let block = BLOCK;
     let n = valid.len();
     debug_assert_eq!(column_slots().sum::<usize>(), ROW_SLOTS);
     debug_assert_eq!(data.len(), ROW_SLOTS * n);
@@ -195,20 +203,13 @@ impl Columns {
     /// The columns cut into blocks of [`BLOCK`] rows.
     fn blocks(&mut self) -> Vec<Block<'_>> {
         let n = self.valid.len();
-        cut(&mut self.data[..ROW_SLOTS * n], &mut self.valid, BLOCK)
+        cut(&mut self.data[..ROW_SLOTS * n], &mut self.valid)
     }
 }
 
 /// One row of the output as a task writes it, its slots in the order of [`layout`]'s columns
 /// (each column's slots for this row at [`column_slots`]' running sum).
 type Row = [f64; ROW_SLOTS];
-
-/// The slots of both motions' eigenvalues at the start of a [`Row`]: 2 × 4 (re, im) pairs.
-const EIGENVALUE_SLOTS: usize = 16;
-
-/// The slots of one mode in a [`Row`] (mode k's from EIGENVALUE_SLOTS + k · MODE_SLOTS): its
-/// two roots as (re, im) pairs, then its characteristics.
-const MODE_SLOTS: usize = 4 + QUANTITIES.len();
 
 /// One task's rows before they go to [`Columns`]: [`BLOCK`] rows, each one [`Row`], small
 /// enough to stay in the core's cache. A row's 37 columns lie far apart in the output buffer,
